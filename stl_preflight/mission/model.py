@@ -1,0 +1,258 @@
+"""The mission format (ARCHITECTURE.md, "Mission") as pydantic models.
+
+A mission is the world the STL talks about: a rectangular workspace in metres, named
+regions (boxes, convex polygons or predicate texts) with roles, hazards with time
+windows, the vehicle model with per-axis bounds, the start state, and the discrete clock
+(``time_step_s`` seconds per STL step, ``horizon_steps`` steps by default).
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+VehicleModel = Literal[
+    "single_integrator", "double_integrator", "single_integrator_3d", "double_integrator_3d"
+]
+Role = Literal["obstacle", "goal", "area", "start", "zone"]
+
+_CLOCK = re.compile(r"^([01]?\d|2[0-3]):([0-5]\d)$")
+
+
+def _clock_minutes(text: str) -> int:
+    m = _CLOCK.match(text.strip())
+    if not m:
+        raise ValueError(f"clock time {text!r} is not HH:MM (24-hour), e.g. '08:30'")
+    return int(m.group(1)) * 60 + int(m.group(2))
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Workspace(_Model):
+    """Axis-aligned bounds in metres: ``x: [xmin, xmax]`` etc.; ``z`` for 3-D vehicles."""
+
+    x: tuple[float, float]
+    y: tuple[float, float]
+    z: tuple[float, float] | None = None
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Workspace:
+        for axis in ("x", "y", "z"):
+            bounds = getattr(self, axis)
+            if bounds is not None and not bounds[0] < bounds[1]:
+                raise ValueError(
+                    f"workspace.{axis} must be [min, max] with min < max, got {list(bounds)}"
+                )
+        return self
+
+
+class Vehicle(_Model):
+    """Vehicle model and per-axis bounds.
+
+    ``single_integrator``: state (x, y), input (vx, vy), ``|vx|, |vy| <= max_speed``.
+    ``double_integrator``: state (x, y, vx, vy), input (ax, ay), ``|a| <= max_accel`` and
+    ``|v| <= max_speed`` per axis. ``_3d`` variants add z (and vz).
+    """
+
+    model: VehicleModel = "double_integrator"
+    max_speed: float = Field(1.0, gt=0, description="per-axis speed bound, m/s")
+    max_accel: float | None = Field(
+        None,
+        gt=0,
+        description="per-axis acceleration bound, m/s^2 (double integrators; default 0.5)",
+    )
+    altitude_limits_m: tuple[float, float] | None = Field(
+        None, description="geofence altitude band for flight [min, max] m"
+    )
+    flight_altitude_m: float = Field(1.0, gt=0, description="flight altitude of a 2-D mission, m")
+
+    @property
+    def accel(self) -> float:
+        return self.max_accel if self.max_accel is not None else 0.5
+
+    @property
+    def is_3d(self) -> bool:
+        return self.model.endswith("_3d")
+
+    @property
+    def is_double(self) -> bool:
+        return self.model.startswith("double")
+
+    @property
+    def state_vars(self) -> tuple[str, ...]:
+        pos = ("x", "y", "z") if self.is_3d else ("x", "y")
+        if self.is_double:
+            return pos + tuple("v" + p for p in pos)
+        return pos
+
+
+class Start(_Model):
+    """Start state; unspecified velocities are 0."""
+
+    x: float
+    y: float
+    z: float | None = None
+    vx: float = 0.0
+    vy: float = 0.0
+    vz: float = 0.0
+
+    def as_dict(self, state_vars: tuple[str, ...]) -> dict[str, float]:
+        out: dict[str, float] = {}
+        for name in state_vars:
+            value = getattr(self, name)
+            out[name] = 0.0 if value is None else float(value)
+        return out
+
+
+class Region(_Model):
+    """A named region of the map. Exactly one of ``box``, ``polygon``, ``predicate``.
+
+    ``box``: [xmin, xmax, ymin, ymax] (or 6 numbers with zmin, zmax).
+    ``polygon``: convex, vertices [[x, y], ...] in either orientation.
+    ``predicate``: an STL state-predicate text over the state variables, e.g. ``"x > 0"``.
+    ``active``: windows [[a, b], ...] in steps from mission start during which an
+    obstacle blocks (absent: always; ``[]``: never). ``active_clock``: the same as clock
+    times ``[["08:00", "09:00"]]``, resolved with the mission's ``clock_start``.
+    """
+
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    role: Role = "area"
+    box: tuple[float, ...] | None = None
+    polygon: tuple[tuple[float, float], ...] | None = None
+    predicate: str | None = None
+    active: tuple[tuple[float, float], ...] | None = None
+    active_clock: tuple[tuple[str, str], ...] | None = None
+    description: str = ""
+
+    @model_validator(mode="after")
+    def _one_shape(self) -> Region:
+        given = [k for k in ("box", "polygon", "predicate") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(
+                f"region {self.name!r} needs exactly one of box, polygon, predicate (got {given or 'none'})"
+            )
+        if self.box is not None:
+            if len(self.box) not in (4, 6):
+                raise ValueError(
+                    f"region {self.name!r}: box is [xmin, xmax, ymin, ymax], got {list(self.box)}"
+                )
+            for i in range(0, len(self.box), 2):
+                if self.box[i] > self.box[i + 1]:
+                    raise ValueError(
+                        f"region {self.name!r}: box is [xmin, xmax, ymin, ymax] with min <= max, got {list(self.box)}"
+                    )
+        if self.polygon is not None and len(self.polygon) < 3:
+            raise ValueError(f"region {self.name!r}: a polygon needs at least 3 vertices")
+        if self.active is not None and self.active_clock is not None:
+            raise ValueError(f"region {self.name!r}: give active (steps) or active_clock, not both")
+        for window in self.active or ():
+            if window[0] > window[1]:
+                raise ValueError(
+                    f"region {self.name!r}: active window {list(window)} must be [start, end]"
+                )
+        for clock_window in self.active_clock or ():
+            for text in clock_window:
+                _clock_minutes(text)
+        return self
+
+
+class Example(_Model):
+    """A natural-language command with an STL translation and the verdict it should get."""
+
+    name: str
+    command: str
+    spec: dict[str, Any]
+    expected: Literal["feasible", "infeasible", "pieces_feasible"] | None = None
+    note: str = ""
+
+
+class Mission(_Model):
+    """A mission: the map, the vehicle, the start and the clock."""
+
+    name: str
+    description: str = ""
+    workspace: Workspace
+    time_step_s: float = Field(1.0, gt=0)
+    horizon_steps: int = Field(..., ge=1)
+    clock_start: str | None = None
+    vehicle: Vehicle = Field(default_factory=lambda: Vehicle.model_validate({}))
+    start: Start
+    regions: tuple[Region, ...] = ()
+    examples: tuple[Example, ...] = ()
+
+    @field_validator("clock_start")
+    @classmethod
+    def _clock(cls, value: str | None) -> str | None:
+        if value is not None:
+            _clock_minutes(value)
+        return value
+
+    @model_validator(mode="after")
+    def _consistent(self) -> Mission:
+        names = [r.name for r in self.regions]
+        dupes = sorted({n for n in names if names.count(n) > 1})
+        if dupes:
+            raise ValueError(f"region names must be unique; repeated: {dupes}")
+        if any(r.active_clock is not None for r in self.regions) and self.clock_start is None:
+            raise ValueError("a region uses active_clock, so the mission needs clock_start (HH:MM)")
+        if self.vehicle.is_3d and self.workspace.z is None:
+            raise ValueError(f"vehicle model {self.vehicle.model} needs workspace.z")
+        return self
+
+    @property
+    def state_vars(self) -> tuple[str, ...]:
+        return self.vehicle.state_vars
+
+    def region(self, name: str) -> Region | None:
+        for r in self.regions:
+            if r.name == name:
+                return r
+        return None
+
+    def active_windows(self, region: Region) -> tuple[tuple[int, int], ...] | None:
+        """A region's active windows as inclusive integer step ranges; None = always.
+
+        Clock windows are converted with ``clock_start`` and ``time_step_s`` (a window
+        that wraps midnight is split); only steps inside [0, horizon] matter.
+        """
+        if region.active_clock is not None:
+            if (
+                self.clock_start is None
+            ):  # the model validator rejects this; kept for type narrowing
+                raise ValueError(
+                    f"region {region.name!r} uses active_clock but the mission has no clock_start"
+                )
+            t0 = _clock_minutes(self.clock_start) * 60.0
+            out: list[tuple[int, int]] = []
+            for a, b in region.active_clock:
+                sa, sb = _clock_minutes(a) * 60.0, _clock_minutes(b) * 60.0
+                if sb < sa:
+                    sb += 24 * 3600.0
+                for day in (-1, 0, 1):
+                    lo = (sa + day * 24 * 3600.0 - t0) / self.time_step_s
+                    hi = (sb + day * 24 * 3600.0 - t0) / self.time_step_s
+                    out.append((int(-(-lo // 1)), int(hi // 1)))
+            return tuple(w for w in out if w[1] >= 0 and w[0] <= w[1])
+        if region.active is None:
+            return None
+        return tuple((int(-(-a // 1)), int(b // 1)) for a, b in region.active)
+
+    def clock_at(self, step: float) -> str | None:
+        """The clock time ``HH:MM`` at ``step`` (None without ``clock_start``)."""
+        if self.clock_start is None:
+            return None
+        minutes = (_clock_minutes(self.clock_start) + step * self.time_step_s / 60.0) % (24 * 60)
+        return f"{int(minutes // 60):02d}:{int(minutes % 60):02d}"
+
+    def is_active(self, region: Region, step: int) -> bool:
+        windows = self.active_windows(region)
+        if windows is None:
+            return True
+        return any(a <= step <= b for a, b in windows)
+
+    def obstacles(self) -> tuple[Region, ...]:
+        return tuple(r for r in self.regions if r.role == "obstacle")

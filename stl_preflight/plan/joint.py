@@ -1,0 +1,176 @@
+"""The joint feasibility check: plan the whole conjunction of a decomposition's pieces.
+
+What the per-piece reachability check cannot see (the paper's footnote: pieces feasible
+one by one may be infeasible together):
+
+* a plan of the conjunction that the monitor accepts on the original spec → ``feasible``
+  with the stored plan as witness (``plan_id``);
+* a proven-infeasible MILP → ``infeasible`` with the smallest set of subformula IDs that
+  conflict: a deletion filter over the pieces. Every piece is encoded under a switch
+  column (fixed to 1 = on, 0 = off; the model is built once); going through the pieces,
+  a piece is dropped for good when the rest stays infeasible without it. What remains is
+  *irreducible*: infeasible together, feasible without any one of them (each "feasible"
+  is a found plan, so minimality is proven unless a re-solve timed out — then it says so);
+* a timeout → ``unknown`` (the caller keeps ``pieces_feasible``).
+
+Infeasibility is proven with margin 0 (robustness >= 0), not the planning margin: a spec
+that is only feasible with less robustness than the margin is ``unknown``, never
+``infeasible``. A nonlinear predicate planned on an inner approximation cannot prove
+infeasibility either (``unknown``). Infeasible means: on the planning grid (the mission's
+steps, exact discretised dynamics, map obstacles avoided between samples).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, Field
+
+from stl_preflight.config import Settings
+from stl_preflight.mission.loader import load_mission
+from stl_preflight.mission.model import Mission
+from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.plan.planner import Attempt, plan_record, planning_steps, verify
+from stl_preflight.plan.problem import PlanProblem, build_problem
+from stl_preflight.plan.solve import SolveReport, solve_model
+from stl_preflight.stl.ast import Spec
+from stl_preflight.stl.decompose import Decomposition
+from stl_preflight.stl.printer import to_spec_dict
+from stl_preflight.store import Store
+
+JointStatus = Literal["feasible", "infeasible", "unknown"]
+
+
+class JointResult(BaseModel):
+    """The verdict of the joint check."""
+
+    status: JointStatus
+    plan_id: str | None = Field(None, description="the witness plan (feasible only)")
+    conflict_ids: list[str] = Field(default_factory=list, description="minimal conflicting subformula IDs")
+    minimal: bool = Field(False, description="conflict_ids proven irreducible (every re-solve finished)")
+    message: str
+    robustness: float | None = None
+    time_s: float = 0.0
+    solves: int = 0
+    notes: list[str] = Field(default_factory=list)
+
+
+def _raw(spec: Spec | Mapping[str, Any] | str, parsed: Spec) -> dict[str, Any]:
+    if isinstance(spec, Mapping):
+        return dict(spec)
+    return dict(to_spec_dict(parsed.formula, parsed.predicate_dict(), time_unit=parsed.time_unit))
+
+
+def joint_feasibility(
+    spec: Spec | Mapping[str, Any] | str,
+    mission: Mission | Mapping[str, Any] | str | Path,
+    decomposition: Decomposition,
+    *,
+    settings: Settings | None = None,
+    store: Store | None = None,
+    time_limit_s: float = 30.0,
+) -> JointResult:
+    """Plan the conjunction of ``decomposition``'s pieces (see the module docstring)."""
+    settings = settings or Settings()
+    t0 = time.perf_counter()
+    m = load_mission(mission)
+    parsed = parse_for_mission(spec, m)
+    tu = parsed.time_unit
+    pieces = [(s.id, s.formula) for s in decomposition.subformulas]
+    ids = [p[0] for p in pieces]
+    steps = planning_steps([decomposition.original, *(f for _, f in pieces)], m, tu)
+    margin = float(settings.min_robustness_margin)
+    notes: list[str] = []
+    solves = 0
+
+    def left() -> float:
+        return time_limit_s - (time.perf_counter() - t0)
+
+    last: list[SolveReport] = []
+
+    def feasible(problem: PlanProblem, on: set[str], limit: float) -> tuple[str, np.ndarray | None]:
+        nonlocal solves
+        cols = np.array([problem.switch_cols[i] for i in ids], dtype=np.int64)
+        vals = np.array([1.0 if i in on else 0.0 for i in ids])
+        model = problem.model.with_col_bounds(cols, vals, vals).with_cost(np.zeros(problem.model.num_cols))
+        rep = solve_model(model, solver="highs", time_limit_s=max(limit, 0.05), threads=settings.solver_threads)
+        solves += 1
+        last[:] = [rep]
+        return rep.outcome.status, rep.outcome.x
+
+    def done(status: JointStatus, message: str, **kw: Any) -> JointResult:
+        return JointResult(
+            status=status, message=message, time_s=round(time.perf_counter() - t0, 4), solves=solves, notes=notes, **kw
+        )
+
+    # 1. a witness with the planning margin
+    prob = build_problem(pieces, m, time_unit=tu, objective="min_effort", margin=margin, steps=steps, switchable=True)
+    status, x = feasible(prob, set(ids), left())
+    if x is not None:
+        rho, map_rho = verify(prob, x, decomposition.original, m, tu)
+        ok = rho >= -1e-6 and (map_rho is None or map_rho >= -1e-6)
+        if ok:
+            store = store or Store(settings.db_path)
+            attempt = Attempt(prob, last[0], 0.0, x, rho, map_rho, True)
+            record = plan_record(_raw(spec, parsed), m, attempt, level=decomposition.level, objective="feasibility", steps=steps)
+            plan_id = store.put("plan", record)
+            return done(
+                "feasible",
+                f"the pieces {', '.join(ids)} hold together: plan {plan_id} satisfies the original spec "
+                f"(robustness {rho:.3g})",
+                plan_id=plan_id,
+                robustness=rho,
+            )
+        return done("unknown", f"a joint plan was found but the monitor rejected it on the original spec (robustness {rho:.3g})")
+    if status != "infeasible":
+        return done("unknown", f"the joint check did not finish in {time_limit_s:g} s ({status}); the pieces may still conflict")
+    if prob.approximated:
+        return done(
+            "unknown",
+            "the joint MILP is infeasible, but it plans a nonlinear predicate on an inner approximation, "
+            "so this proves nothing",
+        )
+
+    # 2. prove it without the margin
+    prob0 = build_problem(pieces, m, time_unit=tu, objective="min_effort", margin=0.0, steps=steps, switchable=True)
+    status, x = feasible(prob0, set(ids), left())
+    if x is not None:
+        return done(
+            "unknown",
+            f"the pieces hold together only with robustness below the margin {margin:g} (a plan with "
+            "robustness >= 0 exists); too tight to fly safely",
+        )
+    if status != "infeasible":
+        return done("unknown", f"the margin-free joint check did not finish in {time_limit_s:g} s ({status})")
+
+    # 3. deletion filter
+    keep = list(ids)
+    minimal = True
+    for sid in list(ids):
+        trial = set(keep) - {sid}
+        if not trial:
+            continue
+        budget = left() / max(len(keep), 1)
+        if budget <= 0.05:
+            minimal = False
+            notes.append("time ran out in the deletion filter: the conflicting set may not be minimal")
+            break
+        status, x = feasible(prob0, trial, budget)
+        if status == "infeasible":
+            keep = [k for k in keep if k != sid]
+        elif x is None:
+            minimal = False
+            notes.append(f"re-solve without {sid} did not finish: kept it")
+    texts = {s.id: s.text for s in decomposition.subformulas}
+    listing = "; ".join(f"{k}: {texts[k]}" for k in keep)
+    return done(
+        "infeasible",
+        f"these subformulas cannot all hold together (each is needed for the conflict): {listing}",
+        conflict_ids=keep,
+        minimal=minimal,
+    )
+

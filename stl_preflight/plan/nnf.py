@@ -1,0 +1,252 @@
+"""STL → negation normal form over planning steps, hash-consed: the encoder's input.
+
+Every :class:`Node` is interned (one object per distinct subformula), so identical
+subformulas share one ``uid`` and the encoder shares their binaries. Node kinds:
+
+* ``lin``: ``Σ coef·state <= b`` (robustness ``b − Σ coef·state``). ``robust`` rows get
+  the margin / robustness variable; rows of an equality or of a polyhedral approximation
+  (whose margin is already built in) do not.
+* ``true`` / ``false``; ``and`` / ``or`` (flattened, deduplicated, constants folded).
+* ``G``/``F`` over fine-step offsets ``lo, lo+step, …, hi`` (``step`` = planning substeps
+  per mission step, so the STL is sampled at mission steps).
+* ``U`` (``left U right``: right at some ``t'``, left at every mission step of
+  ``[t, t']``, as in :mod:`stl_preflight.stl.robustness`) and its dual ``R``
+  (from ``¬U``: at every ``t'`` of the window, ``right(t')`` or ``left`` at some step of
+  ``[t, t']``; the children of ``R`` are already negated).
+
+Negation is pushed to the predicates: ``¬(a·x <= b)`` is ``−a·x <= −b`` (robustness
+``a·x − b``, exactly the negated robustness), ``¬(p == q)`` is ``p < q ∨ p > q``.
+Nonlinear predicates get an *inner* polyhedral approximation (see :mod:`.nonlinear`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from stl_preflight.errors import SpecError
+from stl_preflight.plan.nonlinear import Approximation, approximate
+from stl_preflight.stl.ast import (
+    Always,
+    And,
+    BinOp,
+    BoolConst,
+    Eventually,
+    Formula,
+    Not,
+    Or,
+    Predicate,
+    Ref,
+    TimeUnit,
+    Until,
+    linear_form,
+)
+
+
+@dataclass(frozen=True, eq=False)
+class Node:
+    """An interned NNF node (compare by identity; ``uid`` indexes the encoder's memo)."""
+
+    kind: str
+    uid: int
+    args: tuple[Node, ...] = ()
+    lo: int = 0
+    hi: int = 0
+    step: int = 1
+    coeffs: tuple[tuple[int, float], ...] = ()  # (state index, coefficient)
+    b: float = 0.0
+    robust: bool = True
+
+
+@dataclass
+class NNFBuilder:
+    """Converts AST formulas to interned NNF nodes for one planning problem.
+
+    ``state_names``: the model's state variables (predicate variables must be among them);
+    ``substeps``: planning steps per mission step; ``margin``: the robustness margin that
+    nonlinear approximations build in.
+    """
+
+    state_names: Sequence[str]
+    time_unit: TimeUnit
+    time_step_s: float
+    horizon_steps: int
+    substeps: int = 1
+    margin: float = 0.0
+    approximations: list[Approximation] = field(default_factory=list)
+    has_equality: bool = False
+    _table: dict[tuple[object, ...], Node] = field(default_factory=dict)
+    _memo: dict[tuple[int, bool], Node] = field(default_factory=dict)
+    _keep: list[Formula] = field(default_factory=list)  # keeps memoised ids alive
+
+    # ------------------------------------------------------------------ interning
+    def _node(self, kind: str, **fields: object) -> Node:
+        args = fields.get("args", ())
+        key = (
+            kind,
+            tuple(a.uid for a in args),  # type: ignore[attr-defined]
+            fields.get("lo", 0),
+            fields.get("hi", 0),
+            fields.get("step", 1),
+            fields.get("coeffs", ()),
+            fields.get("b", 0.0),
+            fields.get("robust", True),
+        )
+        hit = self._table.get(key)
+        if hit is None:
+            hit = Node(kind=kind, uid=len(self._table), **fields)  # type: ignore[arg-type]
+            self._table[key] = hit
+        return hit
+
+    @property
+    def num_nodes(self) -> int:
+        return len(self._table)
+
+    def true(self) -> Node:
+        return self._node("true")
+
+    def false(self) -> Node:
+        return self._node("false")
+
+    def lin(self, coeffs: dict[int, float], b: float, robust: bool = True) -> Node:
+        items = tuple(sorted((i, float(c)) for i, c in coeffs.items() if c != 0.0))
+        return self._node("lin", coeffs=items, b=float(b), robust=robust)
+
+    def conj(self, args: Sequence[Node]) -> Node:
+        flat: list[Node] = []
+        seen: set[int] = set()
+        for a in args:
+            for c in a.args if a.kind == "and" else (a,):
+                if c.kind == "false":
+                    return self.false()
+                if c.kind == "true" or c.uid in seen:
+                    continue
+                seen.add(c.uid)
+                flat.append(c)
+        if not flat:
+            return self.true()
+        if len(flat) == 1:
+            return flat[0]
+        return self._node("and", args=tuple(flat))
+
+    def disj(self, args: Sequence[Node]) -> Node:
+        flat: list[Node] = []
+        seen: set[int] = set()
+        for a in args:
+            for c in a.args if a.kind == "or" else (a,):
+                if c.kind == "true":
+                    return self.true()
+                if c.kind == "false" or c.uid in seen:
+                    continue
+                seen.add(c.uid)
+                flat.append(c)
+        if not flat:
+            return self.false()
+        if len(flat) == 1:
+            return flat[0]
+        return self._node("or", args=tuple(flat))
+
+    def temporal(self, kind: str, lo: int, hi: int, *args: Node) -> Node:
+        s = self.substeps
+        if lo > hi:  # empty window: G → true, F/U → false, R → true
+            return self.true() if kind in ("G", "R") else self.false()
+        if kind in ("G", "F"):
+            (arg,) = args
+            if arg.kind in ("true", "false"):
+                return arg
+            if lo == hi and lo == 0:
+                return arg
+            return self._node(kind, args=(arg,), lo=lo * s, hi=hi * s, step=s)
+        left, right = args
+        if kind == "U" and left.kind == "true":
+            return self.temporal("F", lo, hi, right)
+        if kind == "R" and left.kind == "false":
+            return self.temporal("G", lo, hi, right)
+        return self._node(kind, args=(left, right), lo=lo * s, hi=hi * s, step=s)
+
+    # ------------------------------------------------------------------ conversion
+    def convert(self, f: Formula, negate: bool = False) -> Node:
+        key = (id(f), negate)
+        hit = self._memo.get(key)
+        if hit is not None:
+            return hit
+        out = self._convert(f, negate)
+        self._memo[key] = out
+        self._keep.append(f)
+        return out
+
+    def _steps(self, f: Always | Eventually | Until) -> tuple[int, int]:
+        return f.interval.to_steps(self.time_unit, self.time_step_s, self.horizon_steps)
+
+    def _convert(self, f: Formula, neg: bool) -> Node:
+        if isinstance(f, BoolConst):
+            return self.true() if f.value != neg else self.false()
+        if isinstance(f, Ref):
+            return self.convert(f.body, neg)
+        if isinstance(f, Not):
+            return self.convert(f.arg, not neg)
+        if isinstance(f, Predicate):
+            return self._predicate(f, neg)
+        if isinstance(f, And):
+            parts = [self.convert(a, neg) for a in f.args]
+            return self.disj(parts) if neg else self.conj(parts)
+        if isinstance(f, Or):
+            parts = [self.convert(a, neg) for a in f.args]
+            return self.conj(parts) if neg else self.disj(parts)
+        if isinstance(f, Always):
+            lo, hi = self._steps(f)
+            return self.temporal("F" if neg else "G", lo, hi, self.convert(f.arg, neg))
+        if isinstance(f, Eventually):
+            lo, hi = self._steps(f)
+            return self.temporal("G" if neg else "F", lo, hi, self.convert(f.arg, neg))
+        if isinstance(f, Until):
+            lo, hi = self._steps(f)
+            left = self.convert(f.left, neg)
+            right = self.convert(f.right, neg)
+            # ¬(l U r) = for all t' in W: ¬r(t') or ¬l somewhere in [t, t']
+            return self.temporal("R" if neg else "U", lo, hi, left, right)
+        raise TypeError(f"not an STL formula node: {f!r}")
+
+    def _predicate(self, p: Predicate, neg: bool) -> Node:
+        g = BinOp("-", p.lhs, p.rhs)  # lhs − rhs
+        form = linear_form(g)
+        if form is None:
+            return self._nonlinear(p, neg)
+        coeffs_by_name, const = form
+        coeffs = self._index(coeffs_by_name, p)
+        if p.op == "==":
+            self.has_equality = True
+            minus = {i: -c for i, c in coeffs.items()}
+            if neg:  # |lhs − rhs| > 0: lhs − rhs > 0 or lhs − rhs < 0 (robust: |g|)
+                return self.disj([self.lin(minus, const), self.lin(coeffs, -const)])
+            # lhs − rhs <= 0 and >= 0, no margin (robustness −|g| is never positive)
+            return self.conj([self.lin(coeffs, -const, robust=False), self.lin(minus, const, robust=False)])
+        le_form = p.op in ("<=", "<")
+        if le_form != neg:  # lhs − rhs <= 0  ⇔  Σc·x <= −const
+            return self.lin(coeffs, -const)
+        return self.lin({i: -c for i, c in coeffs.items()}, const)
+
+    def _index(self, coeffs_by_name: dict[str, float], p: Predicate) -> dict[int, float]:
+        out: dict[int, float] = {}
+        for name, c in coeffs_by_name.items():
+            if name not in self.state_names:
+                raise SpecError(
+                    f"the predicate reads {name!r}, which is not a state variable of the planned vehicle",
+                    expected=f"one of {', '.join(self.state_names)}",
+                    fix=f"write the predicate over {', '.join(self.state_names)}",
+                    where="atomic_predicates",
+                    code="unknown_variable",
+                )
+            out[self.state_names.index(name)] = c
+        return out
+
+    def _nonlinear(self, p: Predicate, neg: bool) -> Node:
+        approx = approximate(p, neg, list(self.state_names), self.margin)
+        self.approximations.append(approx)
+        halfplanes = [self.lin(dict(c), b, robust=False) for c, b in approx.halfplanes]
+        if approx.kind == "empty":
+            return self.false()
+        if approx.kind == "all":
+            return self.true()
+        return self.conj(halfplanes) if approx.kind == "inside" else self.disj(halfplanes)
+

@@ -1,0 +1,207 @@
+"""Plan a conjunction of formula pieces on a mission and verify the plan with the monitor.
+
+This is the room's core entry point (``tools.planning.plan_mission`` and
+:mod:`.joint` call it): build the MILP (:mod:`.problem`), solve it in two phases
+(:mod:`.solve`), read the trajectory, and re-check it with the robustness monitor
+(:mod:`stl_preflight.stl.robustness`) on a formula the caller names — the *original*
+spec, not the decomposed pieces that were planned — and against the map's obstacles at
+their active steps. A plan is ``verified`` when both robustness values are >= 0 (up to
+:data:`ACCEPT_TOL`, the solver's feasibility tolerance).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from stl_preflight.mission.model import Mission
+from stl_preflight.plan.problem import PlanProblem, build_problem
+from stl_preflight.plan.solve import ProgressFn, SolveReport, solve_model
+from stl_preflight.stl.ast import Formula, Not, TimeUnit
+from stl_preflight.stl.robustness import formula_horizon, robustness, robustness_at
+
+ACCEPT_TOL = 1e-6
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """One planning attempt: the problem, the solve, and the monitor's verdict."""
+
+    problem: PlanProblem
+    report: SolveReport
+    build_s: float
+    x: Array | None
+    robustness: float | None
+    map_robustness: float | None
+    verified: bool
+
+    @property
+    def status(self) -> str:
+        return self.report.outcome.status
+
+    @property
+    def total_s(self) -> float:
+        return self.build_s + self.report.time_s
+
+
+def planning_steps(formulas: Sequence[Formula], mission: Mission, time_unit: TimeUnit) -> int:
+    """Mission steps to plan: the horizon, or longer if a formula needs more signal."""
+    need = [
+        formula_horizon(f, time_unit=time_unit, time_step_s=mission.time_step_s, horizon_steps=mission.horizon_steps)
+        for f in formulas
+    ]
+    return max([mission.horizon_steps, *need])
+
+
+def verify(
+    problem: PlanProblem, x: Array, check: Formula, mission: Mission, time_unit: TimeUnit
+) -> tuple[float, float | None]:
+    """``(robustness of check at 0, min robustness of "not in obstacle" at active steps)``."""
+    sig = problem.signals(x)
+    rho = robustness_at(
+        check, sig, time_unit=time_unit, time_step_s=mission.time_step_s, horizon_steps=mission.horizon_steps
+    )
+    from stl_preflight.mission.geometry import region_formula
+
+    worst: float | None = None
+    k = problem.mission_steps
+    for region in mission.obstacles():
+        steps = np.array([s for s in range(k + 1) if mission.is_active(region, s)], dtype=int)
+        if steps.size == 0:
+            continue
+        r = robustness(
+            Not(region_formula(region, mission.state_vars)),
+            sig,
+            time_unit="step",
+            time_step_s=mission.time_step_s,
+            horizon_steps=mission.horizon_steps,
+        )
+        value = float(r[steps].min())
+        worst = value if worst is None else min(worst, value)
+    return rho, worst
+
+
+def plan_pieces(
+    pieces: Sequence[tuple[str, Formula]],
+    mission: Mission,
+    *,
+    check: Formula,
+    time_unit: TimeUnit = "step",
+    objective: str = "min_effort",
+    margin: float = 0.05,
+    steps: int | None = None,
+    substeps: int = 1,
+    solver: str = "auto",
+    time_limit_s: float = 30.0,
+    mip_gap: float = 1e-4,
+    threads: int = 0,
+    progress: ProgressFn | None = None,
+    two_phase: bool = True,
+) -> Attempt:
+    """Plan "every piece holds" and verify the plan on ``check`` (see the module docstring)."""
+    t0 = time.perf_counter()
+    if steps is None:
+        steps = planning_steps([check, *(f for _, f in pieces)], mission, time_unit)
+    problem = build_problem(
+        pieces, mission, time_unit=time_unit, objective=objective, margin=margin, steps=steps, substeps=substeps
+    )
+    build_s = time.perf_counter() - t0
+    report = solve_model(
+        problem.model,
+        solver=solver,
+        time_limit_s=max(time_limit_s - build_s, 0.05),
+        mip_gap=mip_gap,
+        threads=threads,
+        progress=progress,
+        two_phase=two_phase,
+    )
+    x = report.outcome.x
+    rho: float | None = None
+    map_rho: float | None = None
+    ok = False
+    if x is not None:
+        rho, map_rho = verify(problem, x, check, mission, time_unit)
+        ok = rho >= -ACCEPT_TOL and (map_rho is None or map_rho >= -ACCEPT_TOL)
+    return Attempt(problem, report, build_s, x, rho, map_rho, ok)
+
+
+def waypoints(problem: PlanProblem, x: Array) -> list[dict[str, float]]:
+    """Timed waypoints at every planning step: ``t_s``, positions, velocities, inputs."""
+    s = problem.states(x)
+    u = problem.inputs(x)
+    u = np.vstack([u, np.zeros((1, u.shape[1]))])
+    dyn = problem.dynamics
+    out: list[dict[str, float]] = []
+    names = dyn.state_names
+    for j in range(s.shape[0]):
+        w: dict[str, float] = {"t_s": round(j * dyn.dt_s, 9)}
+        for i, n in enumerate(names):
+            w[n] = float(s[j, i])
+        for i, n in enumerate(dyn.input_names):
+            w[n] = float(u[j, i])  # single integrator: the commanded velocity
+        out.append(w)
+    return out
+
+
+def solver_stats(attempt: Attempt) -> dict[str, Any]:
+    """Solver statistics for results and the plan record."""
+    rep = attempt.report
+    o = rep.outcome
+    m = attempt.problem.model
+    return {
+        "solver": rep.solver,
+        "status": o.status,
+        "time_s": round(attempt.total_s, 4),
+        "build_s": round(attempt.build_s, 4),
+        "solve_s": round(rep.time_s, 4),
+        "phases": [
+            {"status": p.status, "time_s": round(p.time_s, 4), "nodes": p.nodes, "objective": p.objective}
+            for p in rep.phases
+        ],
+        "nodes": rep.nodes,
+        "gap": o.gap,
+        "objective": o.objective,
+        "bound": o.bound,
+        "variables": m.num_cols,
+        "binaries": m.num_binaries,
+        "constraints": m.num_rows,
+        "nonzeros": m.nnz,
+        "notes": list(rep.notes) + list(attempt.problem.notes),
+    }
+
+
+def plan_record(
+    raw_spec: dict[str, Any],
+    mission: Mission,
+    attempt: Attempt,
+    *,
+    level: int,
+    objective: str,
+    steps: int,
+) -> dict[str, Any]:
+    """The ``plan`` record stored for a verified attempt (fields documented in store.py)."""
+    prob = attempt.problem
+    if attempt.x is None:
+        raise ValueError("plan_record needs an attempt with a plan")
+    return {
+        "spec": raw_spec,
+        "mission": mission.model_dump(mode="json"),
+        "level": level,
+        "objective": objective,
+        "verified": bool(attempt.verified),
+        "robustness": attempt.robustness,
+        "map_robustness": attempt.map_robustness,
+        "min_margin": prob.margin,
+        "time_step_s": prob.dynamics.dt_s,
+        "mission_time_step_s": mission.time_step_s,
+        "substeps": prob.substeps,
+        "horizon_steps": steps,
+        "waypoints": waypoints(prob, attempt.x),
+        "solver": solver_stats(attempt),
+    }

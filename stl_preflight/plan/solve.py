@@ -1,0 +1,162 @@
+"""Solver choice and the two-phase solve: a feasible plan first, then a better one.
+
+Phase 1 solves the model with a zero objective and stops at the first feasible point
+(any feasible point is optimal for it), so a plan exists as early as possible. Phase 2
+solves the real objective within the remaining time, warm-started from phase 1; the best
+point found is returned (phase 1's if phase 2 finds nothing better in time). A model
+without binaries is an LP and is solved once.
+
+``solver``: ``"highs"`` (default backend), ``"gurobi"`` (needs ``gurobipy`` with a full
+licence; a size-limited licence — the pip one refuses models over ~2000 variables or
+constraints — or a missing package falls back to HiGHS with a note), ``"auto"``
+(Gurobi when a full licence is present, else HiGHS).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from stl_preflight.errors import SolverError
+from stl_preflight.plan.model import MilpModel
+from stl_preflight.plan.solution import SolveOutcome
+
+ProgressFn = Callable[[float, float | None, str], None]
+SOLVERS = ("auto", "highs", "gurobi")
+
+
+@dataclass(frozen=True)
+class SolveReport:
+    """The final outcome of a (two-phase) solve and how it came about."""
+
+    outcome: SolveOutcome
+    solver: str
+    phases: tuple[SolveOutcome, ...]
+    notes: tuple[str, ...] = field(default_factory=tuple)
+
+    @property
+    def time_s(self) -> float:
+        return float(sum(p.time_s for p in self.phases))
+
+    @property
+    def nodes(self) -> int:
+        return int(sum(p.nodes for p in self.phases))
+
+
+def _backend(name: str) -> Callable[..., SolveOutcome]:
+    if name == "gurobi":
+        from stl_preflight.plan.solve_gurobi import solve_gurobi
+
+        return solve_gurobi
+    from stl_preflight.plan.solve_highs import solve_highs
+
+    return solve_highs
+
+
+def choose_solver(solver: str, model: MilpModel) -> tuple[str, list[str]]:
+    """``(backend name, notes)`` for the requested ``solver`` and this model's size."""
+    if solver not in SOLVERS:
+        raise SolverError(
+            f"unknown solver {solver!r}",
+            fix="use solver='auto', 'highs' or 'gurobi'",
+            code="bad_solver",
+        )
+    if solver == "highs":
+        return "highs", []
+    from stl_preflight.plan.solve_gurobi import licence_status
+
+    status = licence_status()
+    if status == "full":
+        return "gurobi", []
+    if status == "size_limited":
+        if solver == "auto":
+            return "highs", []
+        limit = 2000
+        if model.num_cols <= limit and model.num_rows <= limit:
+            return "gurobi", ["gurobi licence is size-limited; this model fits it"]
+        return "highs", [
+            f"gurobi licence is size-limited ({model.num_cols} variables, {model.num_rows} "
+            f"constraints > {limit}): used HiGHS"
+        ]
+    if solver == "gurobi":
+        return "highs", [f"gurobi is not usable ({status}): used HiGHS"]
+    return "highs", []
+
+
+def solve_model(
+    model: MilpModel,
+    *,
+    solver: str = "auto",
+    time_limit_s: float = 30.0,
+    mip_gap: float = 1e-4,
+    threads: int = 0,
+    progress: ProgressFn | None = None,
+    two_phase: bool = True,
+) -> SolveReport:
+    """Solve ``model`` (see the module docstring); never raises for infeasible/timeout."""
+    t0 = time.perf_counter()
+    name, notes = choose_solver(solver, model)
+    backend = _backend(name)
+
+    def say(fraction_s: float, message: str) -> None:
+        if progress is not None:
+            progress(min(fraction_s, time_limit_s), time_limit_s, message)
+
+    def incumbent(phase: str) -> Callable[[float, float, str], None]:
+        def cb(obj: float, elapsed: float, msg: str) -> None:
+            say(time.perf_counter() - t0, f"{phase}: {msg}")
+
+        return cb
+
+    def run(m: MilpModel, limit: float, **kw: object) -> SolveOutcome:
+        nonlocal name, backend
+        try:
+            return backend(m, time_limit_s=limit, mip_gap=mip_gap, threads=threads, **kw)
+        except SolverError as exc:
+            if name != "gurobi" or exc.code not in ("gurobi_size_limited", "gurobi_unavailable"):
+                raise
+            notes.append(f"{exc.message}: used HiGHS")
+            name, backend = "highs", _backend("highs")
+            return backend(m, time_limit_s=limit, mip_gap=mip_gap, threads=threads, **kw)
+
+    phases: list[SolveOutcome] = []
+    has_cost = bool(np.any(model.cost != 0.0))
+    if model.num_binaries == 0 or not two_phase or not has_cost:
+        say(0.0, f"solving with {name}")
+        out = run(model, time_limit_s, on_incumbent=incumbent("solve"))
+        phases.append(out)
+        return SolveReport(out, name, tuple(phases), tuple(notes))
+    say(0.0, f"phase 1 ({name}): looking for a feasible plan")
+    p1 = run(model.with_cost(np.zeros(model.num_cols)), time_limit_s, first_solution=True)
+    phases.append(p1)
+    if p1.x is None:
+        return SolveReport(p1, name, tuple(phases), tuple(notes))
+    remaining = time_limit_s - (time.perf_counter() - t0)
+    first_obj = float(model.cost @ p1.x + model.offset)
+    say(time.perf_counter() - t0, f"phase 1: feasible plan found (objective {first_obj:.6g}); improving")
+    if remaining <= 0.05:
+        notes.append("no time left to improve the first feasible plan")
+        best = _replace(p1, status="feasible", objective=first_obj, bound=None, gap=None)
+        return SolveReport(best, name, tuple(phases), tuple(notes))
+    p2 = run(model, remaining, start=p1.x, on_incumbent=incumbent("phase 2"))
+    phases.append(p2)
+    if p2.x is not None and (p2.objective is None or p2.objective <= first_obj + 1e-9):
+        final = p2
+    else:
+        if p2.status == "error":
+            notes.append(f"phase 2 failed ({p2.raw_status}); returning the first feasible plan")
+        else:
+            notes.append("phase 2 found nothing better in time; returning the first feasible plan")
+        final = _replace(p1, status="feasible", objective=first_obj, bound=p2.bound, gap=None)
+    if final.status == "feasible" and p2.timed_out:
+        notes.append("time limit reached: best plan found so far (optimality not proven)")
+    return SolveReport(final, name, tuple(phases), tuple(notes))
+
+
+def _replace(o: SolveOutcome, **changes: object) -> SolveOutcome:
+    import dataclasses
+
+    return dataclasses.replace(o, **changes)  # type: ignore[arg-type]

@@ -1,0 +1,216 @@
+"""Check one formula from the start state: witness, grid tube, verdict.
+
+Order (cheapest first, each step decides only when it *proves* its answer):
+
+1. state formula (no temporal operator): robustness at the start, exactly.
+2. witness: if the vehicle can stay at the start (single integrator; double integrator
+   at rest) outside every obstacle active during the piece's horizon, the constant
+   trajectory is flyable; its robustness is that of ``f`` on a constant signal
+   (``G p, F p → p``; ``p U q → p ∧ q``; empty windows: G true, F/U false). Positive ⇒
+   feasible, proven by the witness (method ``witness``).
+3. an invariant that the start already violates: ``G[0,b] p`` with ``rho_p(x0) < 0`` is
+   infeasible at step 0 (exact, no grid).
+4. an empty target / one outside the workspace for reach pieces (``target_check``).
+5. the tube on the grid (``tubes.value_at_zero``), looked up at the start by
+   ``grid.interpolate``; the verdict by ``verdicts.tolerance``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from stl_preflight.errors import BudgetError
+from stl_preflight.reach.abstraction import Model
+from stl_preflight.reach.report import PieceVerdict, Reason
+from stl_preflight.reach.solver import interpolate
+from stl_preflight.reach.surfaces import BIG, lipschitz_estimate, rho
+from stl_preflight.reach.tubes import ReachContext, Unsupported, horizon_steps, nnf, value_at_zero
+from stl_preflight.reach.verdicts import EXACT, Tolerance, tolerance
+from stl_preflight.stl.ast import (
+    Always,
+    And,
+    BoolConst,
+    Eventually,
+    Formula,
+    Not,
+    Or,
+    Predicate,
+    Ref,
+    Until,
+    is_temporal_free,
+    state_vars,
+    walk,
+)
+
+
+@dataclass
+class Outcome:
+    verdict: PieceVerdict
+    value: float | None
+    tol: Tolerance | None
+    method: str
+    necessary_only: bool = False
+    reasons: list[Reason] = field(default_factory=list)
+    values: np.ndarray | None = None  # the tube at t = 0 on ctx's grid
+    ctx: ReachContext | None = None
+    cache_hit: bool = False
+    seconds: float = 0.0
+
+
+@dataclass
+class Env:
+    """What every check of one call shares: the start, the contexts per model."""
+
+    start: dict[str, float]
+    can_rest: bool
+    context_for: Callable[[str], ReachContext]  # "position" | "4d"
+    confirm_4d: bool = False
+
+    def start_point(self, ctx: ReachContext) -> list[float]:
+        return [self.start.get(n, 0.0) for n in ctx.grid.names]
+
+
+def constant_rho(f: Formula, x0: dict[str, float], ctx: ReachContext) -> float:
+    """Robustness of ``f`` on the trajectory that stays at ``x0`` forever."""
+    if is_temporal_free(f):
+        return float(rho(f, x0))
+    if isinstance(f, Ref):
+        return constant_rho(f.body, x0, ctx)
+    if isinstance(f, Not):
+        return -constant_rho(f.arg, x0, ctx)
+    if isinstance(f, And):
+        return min(constant_rho(a, x0, ctx) for a in f.args)
+    if isinstance(f, Or):
+        return max(constant_rho(a, x0, ctx) for a in f.args)
+    a, b = ctx.steps(f.interval)
+    if a > b:
+        return BIG if isinstance(f, Always) else -BIG
+    if isinstance(f, (Always, Eventually)):
+        return constant_rho(f.arg, x0, ctx)
+    return min(constant_rho(f.left, x0, ctx), constant_rho(f.right, x0, ctx))
+
+
+def start_obstacles(ctx: ReachContext, x0: dict[str, float], hi_s: float) -> list[str]:
+    """Obstacles that contain the start (closed) while active during ``[0, hi_s]``."""
+    out = []
+    for o in ctx.obstacles:
+        if o.name in ctx.removed or o.avoid.formula is None:
+            continue
+        if o.windows is not None and not any(a * ctx.dt <= hi_s and b >= 0 for a, b in o.windows):
+            continue
+        if float(rho(o.avoid.formula, x0)) >= 0.0:
+            out.append(o.name)
+    return out
+
+
+def _nested(f: Formula) -> bool:
+    """True when the tube is a composition (nested temporal operators or a Boolean of tubes)."""
+    top = f
+    while isinstance(top, Ref):
+        top = top.body
+    if isinstance(top, (Always, Eventually)):
+        return not is_temporal_free(top.arg)
+    if isinstance(top, Until):
+        return not (is_temporal_free(top.left) and is_temporal_free(top.right))
+    return not is_temporal_free(top)
+
+
+def pick_model(f: Formula, env: Env) -> str:
+    names = state_vars(f)
+    return "4d" if names & {"vx", "vy", "vz"} else "position"
+
+
+def check(f: Formula, env: Env, *, model: str | None = None) -> Outcome:
+    """The verdict of ``f`` at mission time 0 from ``env.start`` (see module doc)."""
+    t0 = time.perf_counter()
+    out = _check(f, env, model)
+    out.seconds = time.perf_counter() - t0
+    return out
+
+
+def _check(f: Formula, env: Env, model: str | None) -> Outcome:
+    x0 = env.start
+    try:
+        g = nnf(f)
+    except Unsupported as exc:
+        return Outcome("marginal", None, None, "state", reasons=[Reason(kind="unsupported", message=str(exc))])
+    if is_temporal_free(g):
+        r = float(rho(g, x0))
+        verdict = EXACT.verdict(-r)
+        reasons = []
+        if verdict == "infeasible":
+            reasons.append(Reason(kind="start_violates", message="the start state does not satisfy this state formula"))
+        return Outcome(verdict, -r, EXACT, "state", reasons=reasons)
+    which = model or pick_model(g, env)
+    ctx = env.context_for(which)
+    hi_s = horizon_steps(g, ctx) * ctx.dt
+    inside = start_obstacles(ctx, x0, 0.0)
+    if inside:
+        return Outcome(
+            "infeasible", None, None, "state",
+            reasons=[Reason(kind="start_violates", regions=inside, message=f"the start lies inside {', '.join(inside)}, active at step 0")],
+        )  # fmt: skip
+    if env.can_rest and not start_obstacles(ctx, x0, hi_s):
+        r = constant_rho(g, x0, ctx)
+        if r > 0:
+            return Outcome("feasible", -r, EXACT, "witness")
+    top = g
+    if isinstance(top, Always) and is_temporal_free(top.arg) and ctx.steps(top.interval)[0] == 0:
+        a, b = ctx.steps(top.interval)
+        r = float(rho(top.arg, x0))
+        if a <= b and r < 0:
+            return Outcome(
+                "infeasible", -r, EXACT, "state",
+                reasons=[Reason(kind="start_violates", message="the start already violates this invariant at step 0")],
+            )  # fmt: skip
+    return grid_check(g, env, ctx)
+
+
+def grid_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome:
+    n_before = len(ctx.solves)
+    values = value_at_zero(g, ctx)
+    recs = ctx.solves[n_before:]
+    hit = bool(recs) and all(r.cache_hit for r in recs)
+    point = env.start_point(ctx)
+    v0 = interpolate(ctx.grid, values, point)
+    tol = _tolerance(g, ctx)
+    verdict = tol.verdict(v0)
+    method = ctx.method
+    necessary = False
+    if verdict == "feasible":
+        necessary = _nested(g) or method.endswith("abstraction")
+    out = Outcome(verdict, v0, tol, method, necessary, values=values, ctx=ctx, cache_hit=hit)
+    if verdict == "feasible" and method.endswith("abstraction") and env.confirm_4d and not _nested(g):
+        try:
+            ctx4 = env.context_for("4d")
+        except BudgetError:
+            return out
+        confirmed = grid_check(g, env, ctx4)
+        if confirmed.verdict != "feasible" or not _nested(g):
+            return confirmed
+    return out
+
+
+def _tolerance(g: Formula, ctx: ReachContext) -> Tolerance:
+    lip = 1.0
+    for h in walk(g):
+        if isinstance(h, (Predicate, Ref)) and is_temporal_free(h) and not isinstance(h, BoolConst):
+            arr = ctx.surface(h)
+            lip = max(lip, lipschitz_estimate(arr, ctx.grid.spacings))
+            if not math.isfinite(lip):
+                lip = 1.0
+    spacing = max(ctx.grid.spacings[: len(ctx.position_names)])
+    if ctx.speed_limit is not None:
+        dv = max(ctx.grid.spacings[2:])
+        accel = ctx.dynamics.max_accel if hasattr(ctx.dynamics, "max_accel") else 1.0
+        spacing = max(spacing, dv * ctx.speed_limit / accel)
+    return tolerance(spacing, ctx.accuracy, lip, ctx.grid.ndim)
+
+
+def model_tolerance(model: Model) -> float:
+    return tolerance(model.effective_spacing_m, model.accuracy).hi

@@ -1,0 +1,178 @@
+"""Why a piece is infeasible: empty targets, blocking regions, deadlines.
+
+* **Target checks** (reach pieces ``F[a,b] p`` / ``q U p``): if ``h_p > L·Δ·√n/2`` at
+  every grid point of the workspace, ``S_p ∩ workspace`` is empty (``h_p`` is
+  L-Lipschitz, so no point between grid points can be negative); a second look on a
+  grid three times the workspace tells "outside the workspace" from "empty".
+* **Blocking regions**: re-solve with each candidate obstacle removed (candidates:
+  obstacles active during the piece's horizon, nearest to the start–target segment
+  first, at most ``Settings.reach_max_blocking_candidates``); a region blocks if the piece
+  becomes *feasible* without it. If no single removal helps, remove all candidates; if
+  that helps, a deletion filter shrinks the set to a minimal blocking set.
+* **Deadline**: the forward reachable set ``R(t)`` from the start (value
+  ``‖x - x0‖_∞`` at ``t = 0`` — the exact reach metric of the box-bounded single
+  integrator — evolved forward with the obstacles at their mission times) is solved
+  once; the earliest step ``k >= a`` at which ``R(k·dt) ∩ S_p ≠ ∅`` is the earliest
+  deadline that makes ``F[a,k] p`` feasible (the single integrator can wait inside
+  ``S_p`` for the next step). For the box-bounded single integrator the forward problem is
+  the backward one with the same dynamics (the control set is symmetric), so the same
+  solver runs it with solver time ``τ = -t``. For a double integrator this is computed
+  on the 2-D abstraction and is a lower bound.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from stl_preflight.reach.grids import position_grid
+from stl_preflight.reach.report import Reason
+from stl_preflight.reach.solver import Problem, Stretch, solve
+from stl_preflight.reach.surfaces import rho, surface
+from stl_preflight.reach.tubes import ReachContext
+from stl_preflight.stl.ast import Eventually, Formula, Until, is_temporal_free, unref
+
+
+def reach_target(f: Formula) -> tuple[Formula, tuple[int, int] | None, Eventually | Until] | None:
+    """``(p, None, node)`` when ``f`` is ``F[a,b] p`` or ``q U[a,b] p`` with a state formula ``p``."""
+    top = unref(f)
+    if isinstance(top, Eventually) and is_temporal_free(top.arg):
+        return top.arg, None, top
+    if isinstance(top, Until) and is_temporal_free(top.right):
+        return top.right, None, top
+    return None
+
+
+def target_check(p: Formula, ctx: ReachContext) -> Reason | None:
+    """``empty_target`` / ``target_outside_workspace`` when ``S_p`` misses the workspace."""
+    if not state_positional(p):
+        return None
+    ws = ctx.mission.workspace
+    names = ctx.position_names
+    bounds = {"x": ws.x, "y": ws.y, "z": ws.z or (0.0, 1.0)}
+    mesh = ctx.grid.mesh() if ctx.grid.names == names else position_grid(bounds, names, max(ctx.grid.spacings[:2])).mesh()
+    inside = np.ones(next(iter(mesh.values())).shape, dtype=bool)
+    for n in names:
+        lo, hi = bounds[n]
+        inside &= (mesh[n] >= lo - 1e-9) & (mesh[n] <= hi + 1e-9)
+    h = surface(p, mesh)
+    spacing = max(ctx.grid.spacings[: len(names)])
+    slack = spacing * math.sqrt(len(names)) / 2
+    if float(h[inside].min()) <= slack:
+        return None
+    big = {n: (bounds[n][0] - (bounds[n][1] - bounds[n][0]), bounds[n][1] + (bounds[n][1] - bounds[n][0])) for n in names}
+    coarse = position_grid(big, names, 3 * spacing).mesh()
+    if float(surface(p, coarse).min()) <= 3 * slack:
+        return Reason(kind="target_outside_workspace", message="the target lies outside the workspace")
+    return Reason(kind="empty_target", message="no state satisfies the target (its satisfying set is empty)")
+
+
+def state_positional(p: Formula) -> bool:
+    from stl_preflight.stl.ast import state_vars
+
+    return state_vars(p) <= {"x", "y", "z"}
+
+
+def blocking(
+    ctx: ReachContext,
+    feasible_without: Callable[[ReachContext], bool],
+    candidates: list[str],
+) -> list[str] | None:
+    """Regions whose removal makes the piece feasible (singles first, else a minimal set)."""
+    singles = [c for c in candidates if feasible_without(ctx.without([c]))]
+    if singles:
+        return singles
+    if len(candidates) < 2 or not feasible_without(ctx.without(candidates)):
+        return None
+    # deletion filter over the *removed* set: drop members whose return keeps it feasible
+    removed = list(candidates)
+    for c in list(candidates):
+        trial = [n for n in removed if n != c]
+        if trial and feasible_without(ctx.without(trial)):
+            removed = trial
+    return removed
+
+
+def candidates(ctx: ReachContext, x0: dict[str, float], p: Formula, hi_s: float, limit: int) -> list[str]:
+    """Obstacles active during ``[0, hi_s]``, nearest to the start–target segment first."""
+    mesh = ctx.mesh
+    h = ctx.surface(p)
+    idx = np.unravel_index(int(np.argmin(h)), h.shape)
+    target = np.array([float(mesh[n][idx]) for n in ctx.position_names[:2]])
+    start = np.array([x0[n] for n in ctx.position_names[:2]])
+    scored = []
+    for o in ctx.obstacles:
+        if o.name in ctx.removed:
+            continue
+        if o.windows is not None and not any(a * ctx.dt <= hi_s and b >= 0 for a, b in o.windows):
+            continue
+        if o.windows is not None and not o.windows:
+            continue
+        centre = _centre(o.avoid.box, o.avoid.formula, ctx)
+        if centre is None:
+            continue
+        scored.append((_segment_distance(centre, start, target), o.name))
+    scored.sort()
+    return [name for _, name in scored[:limit]]
+
+
+def _centre(box: tuple[float, ...] | None, formula: Formula | None, ctx: ReachContext) -> np.ndarray | None:
+    if box is not None:
+        return np.array([(box[0] + box[1]) / 2, (box[2] + box[3]) / 2])
+    if formula is None:
+        return None
+    mesh = ctx.mesh
+    r = np.asarray(rho(formula, mesh))
+    if not (r >= 0).any():
+        return None
+    return np.array([float(mesh[n][r >= 0].mean()) for n in ctx.position_names[:2]])
+
+
+def _segment_distance(c: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+    ab = b - a
+    t = 0.0 if not ab.any() else float(np.clip(np.dot(c - a, ab) / np.dot(ab, ab), 0.0, 1.0))
+    return float(np.linalg.norm(c - (a + t * ab)))
+
+
+class _Found(Exception):
+    pass
+
+
+def earliest_step(
+    ctx: ReachContext, x0: dict[str, float], p: Formula, a_step: int, max_steps: int, tol_lo: float
+) -> int | None:
+    """The earliest step ``k >= a_step`` (``<= max_steps``) at which the forward reachable
+    set meets ``S_p``; None if it never does within ``max_steps``."""
+    mesh = ctx.mesh
+    names = ctx.position_names
+    dist = np.max(np.stack([np.abs(mesh[n] - x0[n]) for n in names]), axis=0).astype(np.float32)
+    target = ctx.surface(p)
+    dt = ctx.dt
+    found: list[int] = []
+
+    def meets(values: np.ndarray) -> bool:
+        return float(np.min(np.maximum(values, target))) < -tol_lo
+
+    if a_step <= 0 and meets(np.maximum(dist, ctx.avoid(ctx.active(0.0)))):
+        return 0
+    stretches = []
+    for k in range(max_steps):
+        mid = (k + 0.5) * dt
+        stretches.append(Stretch(-k * dt, -(k + 1) * dt, None, ctx.avoid(ctx.active(mid)), label=str(k + 1)))
+
+    def on_boundary(stretch: Stretch, values: np.ndarray) -> None:
+        k = int(stretch.label)
+        if k >= a_step and meets(values):
+            found.append(k)
+            raise _Found
+
+    try:
+        solve(
+            Problem(dist, tuple(stretches)), ctx.grid, ctx.dynamics, accuracy=ctx.accuracy,
+            on_boundary=on_boundary, progress=ctx.progress, label="deadline",
+        )  # fmt: skip
+    except _Found:
+        return found[0]
+    return None

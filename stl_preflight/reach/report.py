@@ -1,0 +1,91 @@
+"""The feasibility report (pydantic): what ``check_feasibility`` returns.
+
+Verdicts per subformula: ``feasible`` / ``infeasible`` / ``marginal`` (numerically
+undecided). Overall: ``infeasible`` (some piece is infeasible and that speaks for the
+original spec), ``marginal`` (undecided), ``pieces_feasible`` (every piece feasible on
+its own: necessary, not sufficient), ``feasible`` (a joint witness exists).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+PieceVerdict = Literal["feasible", "infeasible", "marginal"]
+OverallVerdict = Literal["infeasible", "pieces_feasible", "marginal", "feasible"]
+ReasonKind = Literal[
+    "blocked_by",
+    "deadline",
+    "empty_target",
+    "target_outside_workspace",
+    "start_violates",
+    "conservative_split",
+    "necessary_only",
+    "unsupported",
+]
+
+
+class Reason(BaseModel):
+    """One structured reason; ``message`` says it in words."""
+
+    kind: ReasonKind
+    message: str
+    regions: list[str] = Field(default_factory=list, description="blocking regions (blocked_by, start_violates)")
+    earliest_step: int | None = Field(None, description="earliest deadline (step) that makes the reach feasible")
+    never_within_steps: int | None = Field(None, description="no deadline up to this many steps helps")
+    lower_bound: bool = Field(False, description="earliest_step is a lower bound (abstraction)")
+    parent_verdict: PieceVerdict | None = None
+
+
+class SubformulaResult(BaseModel):
+    id: str
+    text: str
+    rule: str
+    exact: bool = Field(description="produced by exact rewrite rules only")
+    verdict: PieceVerdict
+    value_at_start: float | None = Field(None, description="grid value h at the start (negative: feasible)")
+    margin: float | None = Field(None, description="-value_at_start, metres of slack")
+    tolerance: float | None = Field(None, description="|value| below this (upper side) is marginal")
+    conclusive: bool = Field(description="this verdict speaks for the original spec")
+    necessary_only: bool = Field(False, description="feasible shows a necessary condition only")
+    method: str = Field(description="witness | state | 2d-grid | 2d-abstraction | 3d-grid | 4d-grid | target-check")
+    reasons: list[Reason] = Field(default_factory=list)
+    sentence: str = ""
+    picture: str | None = None
+    cache_hit: bool = False
+    seconds: float = 0.0
+
+
+class ParentCheck(BaseModel):
+    """The automatic re-check of the un-split parent of an infeasible conservative piece."""
+
+    id: str = Field(description="the piece whose parent was re-checked")
+    parent_text: str
+    verdict: PieceVerdict
+    value_at_start: float | None = None
+    method: str
+    speaks_for_original: bool
+    sentence: str
+
+
+class FeasibilityReport(BaseModel):
+    verdict: OverallVerdict
+    infeasible_ids: list[str]
+    marginal_ids: list[str] = Field(default_factory=list)
+    inconclusive_ids: list[str] = Field(default_factory=list, description="infeasible pieces whose verdict does not speak for the spec")
+    summary: str = ""
+    mission: str
+    level: int
+    original: str
+    start: dict[str, float]
+    subformulas: list[SubformulaResult]
+    parent_checks: list[ParentCheck] = Field(default_factory=list)
+    lint: list[dict[str, Any]] = Field(default_factory=list)
+    timings: dict[str, float] = Field(default_factory=dict)
+    cache_hits: int = 0
+    solves: int = 0
+    grid: dict[str, Any] = Field(default_factory=dict)
+    pictures: list[str] = Field(default_factory=list)
+    joint: dict[str, Any] | None = None
+    report_id: str | None = None

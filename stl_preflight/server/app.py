@@ -1,0 +1,595 @@
+"""The MCP server: tools, resources and prompts wired onto ``MCPServer``. No logic here.
+
+Every tool handler validates its arguments (the SDK, from the annotated parameters),
+runs the synchronous core function from ``stl_preflight.tools`` in a worker thread, and
+turns ``PreflightError`` (and pydantic ``ValidationError``) into ``ToolError`` so the
+model reads the message and the fix; any other exception is a bug and reaches the client
+only as "Error executing tool …". Heavy modules (JAX for reachability, the MILP stack) are
+imported inside the handlers, so the server starts fast. Results are pydantic models
+(``structuredContent`` + ``outputSchema``); a result with ``pictures`` also carries each
+PNG as image content.
+"""
+
+import json
+import logging
+import typing
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from functools import partial
+from importlib import import_module
+from pathlib import Path
+from typing import Annotated, Any, Literal, TypeVar
+
+import anyio
+import anyio.from_thread
+import anyio.to_thread
+import yaml
+from mcp.server.mcpserver import Context, Image, MCPServer
+from mcp.server.mcpserver.exceptions import ResourceNotFoundError, ToolError
+from mcp.shared.exceptions import MCPError
+from mcp_types import CallToolResult, ContentBlock, TextContent, ToolAnnotations
+from pydantic import BaseModel, Field, ValidationError
+
+from stl_preflight import __version__
+from stl_preflight.config import Settings
+from stl_preflight.errors import NotFoundError, PreflightError
+from stl_preflight.store import Store
+from stl_preflight.tools.common import Level, MissionRef, SpecInput
+from stl_preflight.tools.decompose import DecomposeResult
+from stl_preflight.tools.missions import MissionDescription, MissionList
+
+log = logging.getLogger("stl_preflight.server")
+
+T = TypeVar("T")
+ProgressFn = Callable[[float, float | None, str], None]
+
+INSTRUCTIONS = """\
+stl-preflight checks a drone mission written in Signal Temporal Logic (STL) before it is
+planned or flown. The loop:
+1. Read the map (describe_mission, or the translate_command prompt) and translate the
+   person's command into a spec {"stl_formula", "atomic_predicates", "time_unit"}.
+2. decompose_stl(spec, mission): on an error, fix the spec as the message says and retry.
+   The pieces get IDs s1, s2, ... (stable for the same spec and level).
+3. check_feasibility(spec, mission): if infeasible, tell the person which pieces (IDs,
+   texts) cannot be done and why, in terms of the map, suggest a change, and re-translate.
+4. If feasible (or pieces_feasible): plan_mission(spec, mission) gives a verified plan_id.
+5. execute_on_drone(plan_id, backend="sim") only after the person agrees; report the
+   post-flight check. Use flight_status / abort_flight to follow or stop a flight.
+"""
+
+
+def read_only(title: str) -> ToolAnnotations:
+    """Annotations of a tool that changes nothing the client can see (caches aside)."""
+    return ToolAnnotations(
+        title=title, read_only_hint=True, idempotent_hint=True, open_world_hint=False
+    )
+
+
+# --------------------------------------------------------------------------- helpers
+
+
+@contextmanager
+def tool_errors() -> Iterator[None]:
+    """Anticipated failures → ``ToolError`` with the actionable text; nothing else is caught."""
+    try:
+        yield
+    except PreflightError as exc:
+        raise ToolError(str(exc)) from exc
+    except ValidationError as exc:
+        raise ToolError(f"invalid input: {exc}") from exc
+
+
+def progress_bridge(ctx: Context) -> ProgressFn:
+    """A ``ProgressFn`` for a worker thread that forwards to the client's progress token."""
+
+    def report(progress: float, total: float | None, message: str) -> None:
+        anyio.from_thread.run(ctx.report_progress, progress, total, message)
+
+    return report
+
+
+async def run_sync(fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> T:
+    """``fn(*args, **kwargs)`` in a worker thread, with core errors turned into ``ToolError``."""
+    with tool_errors():
+        return await anyio.to_thread.run_sync(partial(fn, *args, **kwargs))
+
+
+def with_pictures(model: BaseModel, *, lead: str | None = None) -> CallToolResult:
+    """The model as structured content + JSON text, plus every PNG in ``model.pictures``."""
+    data = model.model_dump(mode="json", by_alias=True)
+    content: list[ContentBlock] = []
+    if lead:
+        content.append(TextContent(type="text", text=lead))
+    content.append(TextContent(type="text", text=json.dumps(data, ensure_ascii=False)))
+    for picture in getattr(model, "pictures", None) or ():
+        path = Path(picture)
+        if path.is_file():
+            content.append(Image(path=path).to_image_content())
+        else:
+            log.warning("picture %s listed in a result does not exist", path)
+    return CallToolResult(content=content, structured_content=data)
+
+
+_MISSING: set[str] = set()
+
+
+def _optional(module: str, name: str) -> Callable[..., Any] | None:
+    """``module.name``, or None if ``module`` is not part of this build (its file is absent)."""
+    try:
+        mod = import_module(module)
+    except ModuleNotFoundError as exc:
+        if exc.name is not None and module.startswith(exc.name):
+            if module not in _MISSING:
+                log.warning("%s is not available in this build (%s)", module, exc)
+                _MISSING.add(module)
+            return None
+        raise
+    fn: Callable[..., Any] = getattr(mod, name)
+    return fn
+
+
+def _result_annotation(fn: Callable[..., Any] | None) -> Any:
+    """``Annotated[CallToolResult, <fn's return model>]`` (outputSchema from the model)."""
+    if fn is None:
+        return CallToolResult
+    ret = typing.get_type_hints(fn).get("return")
+    if isinstance(ret, type) and issubclass(ret, BaseModel):
+        return Annotated[CallToolResult, ret]
+    return CallToolResult
+
+
+def _unavailable(tool: str) -> ToolError:
+    return ToolError(
+        f"{tool} is not available in this build of stl-preflight {__version__}; "
+        "use decompose_stl, describe_mission and list_missions"
+    )
+
+
+class ConfirmFlight(BaseModel):
+    """The confirmation asked of the person before a flight."""
+
+    fly: bool = Field(description="Fly this plan now?")
+
+
+def _can_elicit(ctx: Context) -> bool:
+    caps = ctx.client_capabilities
+    return caps is not None and caps.elicitation is not None
+
+
+# --------------------------------------------------------------------------- tools
+
+
+def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None:
+    @server.tool(
+        annotations=read_only("Decompose STL"),
+        description=(
+            "Parse an STL spec (the paper's JSON format) and rewrite it into a conjunction of "
+            "simpler subformulas with stable IDs s1, s2, ... (same spec and level → same IDs). "
+            "Call it first, right after translating a command: parse errors come back with the "
+            "position and a fix. Each piece says which rewrite rule made it and whether it is "
+            "exact (its verdict speaks for the whole spec) or conservative (then parent_text is "
+            "the un-split formula). With a mission, region names resolve against the map and the "
+            "spec is linted against it."
+        ),
+    )
+    async def decompose_stl(
+        spec: SpecInput,
+        level: Level = 1,
+        mission: Annotated[
+            MissionRef | None,
+            Field(
+                description="optional mission (name, path or object) to resolve region names and lint"
+            ),
+        ] = None,
+    ) -> DecomposeResult:
+        from stl_preflight.tools.decompose import decompose_stl as core
+
+        return await run_sync(core, spec, level, mission)
+
+    @server.tool(
+        annotations=read_only("List missions"),
+        description=(
+            "List the bundled missions (name, vehicle, clock, region names by role, example specs). "
+            "Call describe_mission for the full map of one."
+        ),
+    )
+    async def list_missions() -> MissionList:
+        from stl_preflight.tools.missions import list_missions as core
+
+        return await run_sync(core)
+
+    @server.tool(
+        annotations=read_only("Describe mission"),
+        description=(
+            "Describe a mission: the mission object (workspace, vehicle, start, regions with boxes, "
+            "roles and active windows, clock, examples) as structured content, a text summary, and "
+            "a PNG of the map. Read it before translating a command into STL for this mission."
+        ),
+    )
+    async def describe_mission(
+        mission: MissionRef,
+    ) -> Annotated[CallToolResult, MissionDescription]:
+        from stl_preflight.tools.missions import describe_mission as core
+
+        result = await run_sync(core, mission, settings=settings)
+        return with_pictures(result, lead=result.summary)
+
+    _register_pipeline_tools(server, settings, store)
+
+
+def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store) -> None:
+    check_core = _optional("stl_preflight.tools.feasibility", "check_feasibility")
+    plan_core = _optional("stl_preflight.tools.planning", "plan_mission")
+    execute_core = _optional("stl_preflight.tools.execute", "execute_on_drone")
+    status_core = _optional("stl_preflight.tools.execute", "flight_status")
+    abort_core = _optional("stl_preflight.tools.execute", "abort_flight")
+
+    async def check_feasibility(
+        ctx: Context,
+        spec: SpecInput,
+        mission: MissionRef,
+        level: Level = 1,
+        start: Annotated[
+            dict[str, float] | None,
+            Field(description='start state overriding the mission\'s, e.g. {"x": 9.5, "y": 0.5}'),
+        ] = None,
+        pictures: Annotated[
+            Literal["infeasible", "all", "none"],
+            Field(description="which pieces get a picture of their reachable tube"),
+        ] = "infeasible",
+    ) -> Any:
+        if check_core is None:
+            raise _unavailable("check_feasibility")
+        report = await run_sync(
+            check_core,
+            spec,
+            mission,
+            level,
+            start,
+            settings=settings,
+            store=store,
+            progress=progress_bridge(ctx),
+            pictures=pictures,
+        )
+        return with_pictures(report)
+
+    check_feasibility.__annotations__["return"] = _result_annotation(check_core)
+    server.add_tool(
+        check_feasibility,
+        annotations=read_only("Check feasibility"),
+        description=(
+            "Check with Hamilton-Jacobi reachability whether the vehicle can satisfy each subformula "
+            "of the spec from its start (call after decompose_stl, before plan_mission). Verdict: "
+            "infeasible (infeasible_ids lists the pieces; each has a reason sentence, blocking regions "
+            "and the earliest feasible deadline), marginal (numerically undecided), pieces_feasible "
+            "(every piece can be done alone) or feasible (a verified plan witnesses the whole spec). "
+            "Explain infeasible pieces to the person by ID and reason, in terms of the map."
+        ),
+    )
+
+    async def plan_mission(
+        ctx: Context,
+        spec: SpecInput,
+        mission: MissionRef,
+        level: Level = 1,
+        objective: Annotated[
+            Literal["min_effort", "max_robustness", "earliest"],
+            Field(description="min_effort (least control effort, default), max_robustness or earliest"),
+        ] = "min_effort",
+        time_limit_s: Annotated[float, Field(gt=0, le=600, description="solver time limit, seconds")] = 30.0,
+        solver: Annotated[
+            Literal["auto", "highs", "gurobi"],
+            Field(description="auto (Gurobi with a full licence, else HiGHS), highs or gurobi"),
+        ] = "auto",
+        compare_original: Annotated[
+            bool,
+            Field(description="also plan the original (undecomposed) spec and draw both trajectories"),
+        ] = False,
+    ) -> Any:
+        if plan_core is None:
+            raise _unavailable("plan_mission")
+        result = await run_sync(
+            plan_core,
+            spec,
+            mission,
+            level,
+            objective,
+            time_limit_s,
+            solver,
+            settings=settings,
+            store=store,
+            progress=progress_bridge(ctx),
+            compare_original=compare_original,
+        )
+        return with_pictures(result)
+
+    plan_mission.__annotations__["return"] = _result_annotation(plan_core)
+    server.add_tool(
+        plan_mission,
+        annotations=ToolAnnotations(
+            title="Plan mission",
+            read_only_hint=False,
+            destructive_hint=False,
+            idempotent_hint=False,
+            open_world_hint=False,
+        ),
+        description=(
+            "Plan a trajectory that satisfies the spec (MILP, HiGHS by default) after check_feasibility "
+            "passed. The plan is re-checked with the robustness monitor on the ORIGINAL spec; only a "
+            "plan that passes gets a plan_id (stored; pass it to execute_on_drone). Infeasible or timed "
+            "out: a status and no plan."
+        ),
+    )
+
+    async def execute_on_drone(
+        ctx: Context,
+        plan_id: Annotated[str, Field(description="a plan_id returned by plan_mission")],
+        backend: Annotated[
+            str, Field(description="sim (default, built-in simulator), crazyflie or mavlink")
+        ] = "sim",
+        uri: Annotated[
+            str | None,
+            Field(
+                description="vehicle link, e.g. radio://0/80/2M/E7E7E7E7E7 or udp:127.0.0.1:14550"
+            ),
+        ] = None,
+        confirm: Annotated[
+            bool,
+            Field(
+                description="true only after the person agreed to this flight (clients with a "
+                "confirmation dialog ask the person themselves)"
+            ),
+        ] = False,
+        wait: Annotated[
+            bool,
+            Field(
+                description="true (default): wait for the landing with progress, up to the server's "
+                "limit, and return the post-flight check; false: return the flight_id at once"
+            ),
+        ] = True,
+    ) -> Any:
+        if execute_core is None:
+            raise _unavailable("execute_on_drone")
+        if not confirm and _can_elicit(ctx):
+            confirm = await _elicit_confirmation(ctx, plan_id, backend, uri, settings, store)
+        result = await run_sync(
+            execute_core,
+            plan_id,
+            backend,
+            uri,
+            confirm,
+            wait=wait,
+            settings=settings,
+            store=store,
+            progress=progress_bridge(ctx),
+        )
+        return with_pictures(result)
+
+    execute_on_drone.__annotations__["return"] = _result_annotation(execute_core)
+    server.add_tool(
+        execute_on_drone,
+        annotations=ToolAnnotations(
+            title="Execute on drone",
+            read_only_hint=False,
+            destructive_hint=True,
+            idempotent_hint=False,
+            open_world_hint=True,
+        ),
+        description=(
+            "Fly a verified plan (plan_id from plan_mission) on a vehicle: sim (default), a Crazyflie or "
+            "a PX4/ArduPilot vehicle. Gates, in order: the plan exists and was verified, it stays in the "
+            "geofence and speed limits, the person confirmed (dialog, or confirm=true), real vehicles "
+            "only if the server allows them, preflight passes. After landing, the flown trajectory is "
+            "checked against the spec (robustness, violated subformula IDs). Never call without the "
+            "person's agreement."
+        ),
+    )
+
+    async def flight_status(
+        flight_id: Annotated[str, Field(description="a flight_id returned by execute_on_drone")],
+    ) -> Any:
+        if status_core is None:
+            raise _unavailable("flight_status")
+        return with_pictures(await run_sync(status_core, flight_id, settings=settings, store=store))
+
+    flight_status.__annotations__["return"] = _result_annotation(status_core)
+    server.add_tool(
+        flight_status,
+        annotations=ToolAnnotations(
+            title="Flight status", read_only_hint=True, idempotent_hint=True, open_world_hint=False
+        ),
+        description="The status of a flight (flying, landed, aborted, ...) and, once landed, its post-flight check.",
+    )
+
+    async def abort_flight(
+        flight_id: Annotated[str, Field(description="a flight_id returned by execute_on_drone")],
+    ) -> Any:
+        if abort_core is None:
+            raise _unavailable("abort_flight")
+        return with_pictures(await run_sync(abort_core, flight_id, settings=settings, store=store))
+
+    abort_flight.__annotations__["return"] = _result_annotation(abort_core)
+    server.add_tool(
+        abort_flight,
+        annotations=ToolAnnotations(
+            title="Abort flight",
+            read_only_hint=False,
+            destructive_hint=False,
+            idempotent_hint=True,
+            open_world_hint=True,
+        ),
+        description="Stop a flight at once: the vehicle holds and lands (or stops, if it cannot land).",
+    )
+
+
+async def _elicit_confirmation(
+    ctx: Context, plan_id: str, backend: str, uri: str | None, settings: Settings, store: Store
+) -> bool:
+    """Ask the person (MCP elicitation) to confirm the flight; True only on an explicit yes.
+
+    The gates that do not need the person run first (``check_flight_gates``), so nobody is
+    asked to confirm a flight that would be refused anyway. A client that fails the
+    elicitation request leaves ``confirm`` false, and the execute gate refuses with its
+    usual explanation.
+    """
+    gates_fn = _optional("stl_preflight.tools.execute", "check_flight_gates")
+    summary = f"Fly plan {plan_id} on backend {backend}?"
+    if gates_fn is not None:
+        gates = await run_sync(gates_fn, plan_id, backend, uri, settings=settings, store=store)
+        summary = str(getattr(gates, "summary", summary))
+    try:
+        answer = await ctx.elicit(summary + "\n\nFly this plan now?", ConfirmFlight)
+    except MCPError as exc:
+        log.info("elicitation failed (%s); the flight needs confirm=true", exc)
+        return False
+    if answer.action == "accept" and answer.data.fly:
+        return True
+    raise ToolError(
+        f"The person did not confirm the flight of plan {plan_id} ({answer.action}); nothing moved. "
+        "Ask the person; call execute_on_drone again only when they agree."
+    )
+
+
+# --------------------------------------------------------------------------- resources
+
+
+def _register_resources(server: MCPServer, store: Store) -> None:
+    from stl_preflight.mission.loader import (
+        bundled_names,
+        dump_mission,
+        load_mission,
+        mission_schema,
+    )
+
+    def mission_yaml(name: str) -> str:
+        canonical = name.strip().lower().replace("_", "-")
+        if canonical not in bundled_names():
+            raise ResourceNotFoundError(
+                f"no bundled mission {name!r}; the bundled missions are: {', '.join(bundled_names())}"
+            )
+        return yaml.safe_dump(
+            dump_mission(load_mission(canonical)), sort_keys=False, allow_unicode=True
+        )
+
+    server.resource(
+        "mission://{name}",
+        name="mission",
+        description="A bundled mission in the mission format (YAML).",
+        mime_type="application/yaml",
+    )(mission_yaml)
+
+    def bundled_yaml(name: str) -> Callable[[], str]:
+        def read() -> str:
+            return mission_yaml(name)
+
+        read.__name__ = f"mission_{name.replace('-', '_')}"
+        return read
+
+    for bundled in bundled_names():
+        server.resource(
+            f"mission://{bundled}",
+            name=f"mission {bundled}",
+            description=f"The bundled mission {bundled} (YAML).",
+            mime_type="application/yaml",
+        )(bundled_yaml(bundled))
+
+    def schema() -> str:
+        return json.dumps(mission_schema(), indent=2)
+
+    server.resource(
+        "schema://mission",
+        name="mission schema",
+        description="JSON schema of the mission format (tool argument `mission` as an object).",
+        mime_type="application/schema+json",
+    )(schema)
+
+    def record(kind: str, record_id: str) -> str:
+        try:
+            body = store.get(kind, record_id)
+        except NotFoundError as exc:
+            raise ResourceNotFoundError(str(exc)) from exc
+        return json.dumps(body, indent=2, sort_keys=True)
+
+    def plan(plan_id: str) -> str:
+        return record("plan", plan_id)
+
+    def report(report_id: str) -> str:
+        return record("report", report_id)
+
+    def flight(flight_id: str) -> str:
+        body = json.loads(record("flight", flight_id))
+        body["telemetry_samples"] = len(store.telemetry(flight_id))
+        return json.dumps(body, indent=2, sort_keys=True)
+
+    for uri, fn, what in (
+        (
+            "plan://{plan_id}",
+            plan,
+            "A stored plan: spec, mission, waypoints, robustness, solver stats.",
+        ),
+        ("report://{report_id}", report, "A stored feasibility report."),
+        (
+            "flight://{flight_id}",
+            flight,
+            "A stored flight: plan_id, backend, status, post-flight check.",
+        ),
+    ):
+        server.resource(
+            uri, name=uri.split(":")[0], description=what, mime_type="application/json"
+        )(fn)
+
+
+# --------------------------------------------------------------------------- prompts
+
+
+def _register_prompts(server: MCPServer) -> None:
+    def translate_command(command: str, mission: str = "school-bus") -> str:
+        """Translate a natural-language mission command into STL for a mission's map.
+
+        The prompt gives the map (regions with boxes and roles, workspace, vehicle, start,
+        clock), the spec format and its conventions, and worked examples.
+        """
+        from stl_preflight.prompts.translate import translate_command_prompt
+
+        try:
+            return translate_command_prompt(command, mission)
+        except PreflightError as exc:
+            raise ValueError(str(exc)) from exc
+
+    server.prompt(name="translate_command", title="Translate a command into STL")(translate_command)
+
+
+# --------------------------------------------------------------------------- entry
+
+
+def build_server(settings: Settings | None = None) -> MCPServer:
+    """The stl-preflight MCP server over ``settings`` (data folder, budgets, vehicle policy)."""
+    settings = settings or Settings()
+    store = Store(settings.db_path)
+    server: MCPServer = MCPServer(
+        name="stl-preflight",
+        title="STL preflight",
+        description="Check LLM-written STL drone missions before they are planned and flown.",
+        instructions=INSTRUCTIONS,
+        version=__version__,
+        log_level="INFO",
+    )
+    _register_tools(server, settings, store)
+    _register_resources(server, store)
+    _register_prompts(server)
+    return server
+
+
+def serve(
+    settings: Settings, transport: str = "stdio", host: str = "127.0.0.1", port: int = 8000
+) -> None:
+    """Run the server until the client disconnects (stdio) or the process is stopped (http)."""
+    server = build_server(settings)
+    if transport == "stdio":
+        server.run("stdio")
+    elif transport == "http":
+        server.run("streamable-http", host=host, port=port)
+    else:
+        raise PreflightError(
+            f"unknown transport {transport!r}", fix="use --transport stdio or --transport http"
+        )

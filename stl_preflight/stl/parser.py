@@ -1,0 +1,277 @@
+"""The LLM-tolerant parser: spec JSON or formula text → :mod:`stl_preflight.stl.ast`.
+
+Grammar (precedence from tightest to loosest; hand-written recursive descent)::
+
+    formula    := iff
+    iff        := implies ("<->" iff)?             # right-assoc, loosest
+    implies    := or ("->" implies)?               # right-assoc
+    or         := and ("|" and)*                   # one n-ary Or per chain
+    and        := until ("&" until)*               # one n-ary And per chain
+    until      := unary ("U" interval? until)?     # right-assoc
+    unary      := ("!" | "G" interval? | "F" interval?) unary | primary
+    primary    := "(" formula ")" | comparison | name | "true" | "false"
+                | "U" interval? "(" formula "," formula ")"
+    comparison := expr (cmp expr)+                 # 1 <= x <= 4 → And(1 <= x, x <= 4)
+                | expr ("in" | "∈") "[" expr "," expr ("]" | ")")   # → And(a <= e, e <= b)
+    expr       := term (("+" | "-") term)*
+    term       := neg (("*" | "/") neg | neg)*      # juxtaposition: 2x, 2 x, 2(x+1) = 2*...
+    neg        := "-" neg | "+" neg | power         # "-3" is the number -3
+    power      := atom ("^" neg)?                   # right-assoc; -x^2 = -(x^2)
+    atom       := number | variable | alias | "(" expr ")"
+
+Unary operators bind tightest: the body of ``G``/``F``/``!`` is the *following unary
+expression*, so ``G[0,5] a & b`` is ``And(G[0,5] a, b)``; write ``G[0,5](a & b)`` for
+the other reading. Then ``U``, then ``&``, ``|``, ``->``, and ``<->`` loosest.
+``a -> b`` is ``Or(Not a, b)``; ``a <-> b`` is ``And(Or(!a, b), Or(a, !b))``.
+``a & b & c`` is one ``And``; ``(a & b) & c`` keeps the parenthesised ``And`` nested
+(so the printer round-trips); a chained comparison is one nested ``And`` of
+``Predicate`` s. Intervals: ``[a,b]``, ``[a,b)``, ``[a:b]``, ``_[a,b]``, ``_{[a,b]}``,
+``{a,b}``; ``b`` may be ``inf``/``∞`` (= the horizon); no interval is
+``Interval(0, None)``, the mission horizon.
+
+A ``(`` is first tried as the start of an arithmetic comparison (``(x + 1) <= 3``) and,
+when that fails, as a parenthesised formula (``(a & b)``).
+
+Names resolve in order: ``atomic_predicates``, then ``regions`` (mission region
+formulas), then state variables and their spellings (``vx`` ← ``dx/dt``, ``d(x)/dt``,
+``x_dot``, ``xdot``, ``ẋ``, ``x'``, ``v_x``, ``vel_x``; ``x`` ← ``px``, ``pos_x``; see
+:func:`~stl_preflight.stl.lexer.canonical_var`). A predicate or region becomes
+``Ref(name, body)``. An ``atomic_predicates`` entry whose whole text is an arithmetic
+expression (``"dist": "x + y"``, ``"vx": "dx/dt"``) is an expression alias, inlined
+where it is compared. A state variable is only valid inside a comparison. Every entry
+is checked, used or not; a cycle among entries is an error that shows the cycle.
+
+Rejected with a fix in the error: ``!=`` (use two strict comparisons), functions such
+as ``sqrt``/``abs``/``norm``/``max`` (the polynomial form is suggested), a chain that
+points both ways, ``x >= 1 y <= 2`` (a missing ``&``, or ``1*y``?), intervals with
+round brackets, units, negative or reversed bounds. Every error is a
+:class:`~stl_preflight.errors.SpecError` with ``where`` (``stl_formula``,
+``atomic_predicates['o1']``, ``spec``, ``time_unit``), ``position`` (0-based character
+offset into that text), ``expected``, ``fix`` and a ``code``.
+
+Layout: :mod:`~stl_preflight.stl.lexer` (tokens, spellings), :mod:`~stl_preflight.stl.arith`
+(comparisons and arithmetic), :mod:`~stl_preflight.stl.grammar` (formulas, intervals,
+name resolution), this module (the spec JSON and the public functions).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from stl_preflight.errors import SpecError
+from stl_preflight.stl.ast import Formula, Spec, TimeUnit, is_temporal_free
+from stl_preflight.stl.grammar import FormulaParser, Names
+from stl_preflight.stl.lexer import is_name
+from stl_preflight.stl.printer import num_text
+
+__all__ = [
+    "ALLOWED_KEYS",
+    "DEFAULT_STATE_VARS",
+    "normalize_time_unit",
+    "parse_formula",
+    "parse_spec",
+    "parse_state_predicate",
+]
+
+DEFAULT_STATE_VARS: tuple[str, ...] = ("x", "y", "vx", "vy")
+ALLOWED_KEYS: tuple[str, ...] = ("stl_formula", "atomic_predicates", "time_unit")
+_TIME_UNITS: dict[str, TimeUnit] = {
+    "step": "step",
+    "steps": "step",
+    "s": "s",
+    "sec": "s",
+    "secs": "s",
+    "second": "s",
+    "seconds": "s",
+}
+
+# --------------------------------------------------------------------------- public API
+
+
+def parse_formula(
+    text: str,
+    *,
+    predicates: Mapping[str, str] | None = None,
+    regions: Mapping[str, Formula] | None = None,
+    state_vars: Sequence[str] = DEFAULT_STATE_VARS,
+    where: str = "stl_formula",
+) -> Formula:
+    """Parse one formula text; names resolve to ``predicates`` texts, then ``regions``."""
+    names = Names(_predicate_texts(predicates or {}), regions, state_vars)
+    return _parse(_text(text, where), names, where)
+
+
+def parse_state_predicate(
+    text: str, state_vars: Sequence[str] = DEFAULT_STATE_VARS, *, where: str = "predicate"
+) -> Formula:
+    """Parse a state formula (no temporal operators, no names), e.g. a region's text."""
+    f = parse_formula(text, state_vars=state_vars, where=where)
+    if not is_temporal_free(f):
+        raise SpecError(
+            f"{text!r} contains a temporal operator; a region predicate holds at one instant",
+            source=text,
+            where=where,
+            fix="describe only the set of states, e.g. x >= 1 & x <= 4 & y >= 3 & y <= 5",
+            code="temporal_in_state_predicate",
+        )
+    return f
+
+
+def parse_spec(
+    spec: Mapping[str, Any] | str,
+    *,
+    regions: Mapping[str, Formula] | None = None,
+    state_vars: Sequence[str] = DEFAULT_STATE_VARS,
+) -> Spec:
+    """Parse the paper's spec JSON (a dict or its JSON text) into a :class:`Spec`.
+
+    Keys are matched case-insensitively (``STL_formula``); a text that is not a JSON
+    object is parsed as a bare formula. Every ``atomic_predicates`` entry is checked,
+    used or not.
+    """
+    if isinstance(spec, str):
+        text = _strip_fences(spec)
+        if not text.startswith(("{", "[")):
+            return Spec(parse_formula(text, regions=regions, state_vars=state_vars), source=text)
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise SpecError(
+                f"the spec is not valid JSON: {exc.msg}",
+                source=text,
+                position=exc.pos,
+                where="spec",
+                expected='a JSON object {"stl_formula": ..., "atomic_predicates": {...}}',
+                fix="send valid JSON (double quotes, no trailing commas)",
+                code="json",
+            ) from None
+        spec = data
+    if not isinstance(spec, Mapping):
+        raise SpecError(
+            f"the spec must be a JSON object, got {type(spec).__name__}",
+            where="spec",
+            fix='send {"stl_formula": "...", "atomic_predicates": {...}, "time_unit": "step"}',
+            code="bad_value",
+        )
+    fields = _spec_fields(spec)
+    formula_text = fields.get("stl_formula")
+    if formula_text is None:
+        raise SpecError(
+            "the spec has no stl_formula",
+            where="spec",
+            expected="keys " + ", ".join(ALLOWED_KEYS),
+            fix='add "stl_formula": "G[0,60] !o1 & F[0,60] g1" (for example)',
+            code="missing_formula",
+        )
+    formula_text = _text(formula_text, "stl_formula")
+    raw_preds = fields.get("atomic_predicates") or {}
+    if not isinstance(raw_preds, Mapping):
+        raise SpecError(
+            "atomic_predicates must be an object mapping names to predicate texts",
+            where="atomic_predicates",
+            fix='write "atomic_predicates": {"o1": "x >= 1 & x <= 4 & y >= 3 & y <= 5"}',
+            code="bad_value",
+        )
+    texts = _predicate_texts(raw_preds)
+    time_unit = normalize_time_unit(fields.get("time_unit"))
+    names = Names(texts, regions, state_vars)
+    formula = _parse(formula_text, names, "stl_formula", check_all=True)
+    return Spec(formula, tuple(texts.items()), time_unit, source=formula_text)
+
+
+def _parse(text: str, names: Names, where: str, *, check_all: bool = False) -> Formula:
+    """Parse ``text`` (and, with ``check_all``, every entry, used or not)."""
+    try:
+        formula = FormulaParser(text, names, where=where).parse_top()
+        for name in names.texts if check_all else ():
+            names.entry(name)
+    except RecursionError:
+        raise SpecError(
+            "the formula is nested too deeply to parse",
+            where=where,
+            fix="flatten it: write long conjunctions as a & b & c rather than nested parentheses",
+            code="too_deep",
+        ) from None
+    return formula
+
+
+def normalize_time_unit(value: object) -> TimeUnit:
+    """``"step"`` (default, also ``steps``) or ``"s"`` (``seconds``, ``sec``, ...)."""
+    if value is None:
+        return "step"
+    unit = _TIME_UNITS.get(str(value).strip().lower()) if isinstance(value, str) else None
+    if unit is None:
+        raise SpecError(
+            f"unknown time_unit {value!r}",
+            where="time_unit",
+            expected='"step" or "s"',
+            fix='use "step" (intervals count time steps; the default) or "s" (seconds)',
+            code="time_unit",
+        )
+    return unit
+
+
+def _spec_fields(spec: Mapping[str, Any]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in spec.items():
+        norm = re.sub(r"[\s\-]+", "_", str(key).strip()).lower()
+        if norm not in ALLOWED_KEYS:
+            raise SpecError(
+                f"unknown key {key!r} in the spec",
+                where="spec",
+                expected="only the keys " + ", ".join(ALLOWED_KEYS),
+                fix=f"remove {key!r}; the spec has exactly the keys " + ", ".join(ALLOWED_KEYS),
+                code="unknown_key",
+            )
+        if norm in out:
+            raise SpecError(
+                f"the spec gives {norm} twice",
+                where="spec",
+                fix=f"keep one {norm} key (keys are matched case-insensitively)",
+                code="duplicate_key",
+            )
+        out[norm] = value
+    return out
+
+
+def _predicate_texts(raw: Mapping[str, Any]) -> dict[str, str]:
+    out: dict[str, str] = {}
+    for key, value in raw.items():
+        name = str(key).strip()
+        where = f"atomic_predicates['{name}']"
+        if not is_name(name):
+            raise SpecError(
+                f"{name!r} is not a usable predicate name",
+                where="atomic_predicates",
+                fix="use letters, digits and _ starting with a letter (not an operator word "
+                "such as G, F, U, and, not, always)",
+                code="bad_name",
+            )
+        if isinstance(value, bool):
+            out[name] = "true" if value else "false"
+        elif isinstance(value, (int, float)) and math.isfinite(value):
+            out[name] = num_text(float(value))
+        else:
+            out[name] = _text(value, where)
+    return out
+
+
+def _text(value: object, where: str) -> str:
+    if not isinstance(value, str):
+        raise SpecError(
+            f"expected a text, got {type(value).__name__} {value!r}",
+            where=where,
+            fix='write the formula as one string, e.g. "x >= 1 & x <= 4"',
+            code="bad_value",
+        )
+    return value
+
+
+def _strip_fences(text: str) -> str:
+    text = text.strip()
+    m = re.fullmatch(r"```[A-Za-z]*\s*(.*?)\s*```", text, re.S)
+    return m.group(1).strip() if m else text

@@ -1,0 +1,170 @@
+"""Canonical text of formulas and expressions (the inverse of the parser).
+
+``parse_formula(to_text(f), predicates=..., regions=...) == f`` for every formula whose
+``Ref`` names resolve to the same bodies. The text is canonical and uses the fewest
+parentheses that keep it unambiguous to a reader as well as to the parser:
+
+* ``&`` / ``|`` chains print flat: ``a & b & c``; a nested ``And`` inside an ``And``
+  (or ``Or`` inside ``Or``) keeps its parentheses, so does any mix of ``&`` and ``|``
+  and any ``U`` that is an operand: ``(a | b) & c``, ``(a U[0,5] b) & c``.
+* unary operators print tight: ``!o1``, ``G[0,10] !o1``, ``F[0,5] G[0,2] g1``; a binary
+  body or a comparison under them is parenthesised: ``G[0,60](!o1 & !o2)``,
+  ``!(x >= 1)``.
+* intervals ``[a,b]``, ``[a,b)``, ``[a,inf]``; the horizon interval ``[0,inf]`` prints as
+  nothing (``G !o1``).
+* numbers in shortest form, integers without ``.0``: ``x >= 1``, ``y <= 2.5``;
+  arithmetic ``2*x + y <= 3``, ``vx^2 + vy^2 <= 1``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+from stl_preflight.stl.ast import (
+    Always,
+    And,
+    BinOp,
+    BoolConst,
+    Eventually,
+    Expr,
+    Formula,
+    Interval,
+    Neg,
+    Not,
+    Num,
+    Or,
+    Predicate,
+    Ref,
+    TimeUnit,
+    Until,
+    Var,
+    refs,
+)
+from stl_preflight.stl.lexer import tokenize
+
+__all__ = ["expr_text", "interval_text", "num_text", "to_spec_dict", "to_text"]
+
+
+def num_text(value: float) -> str:
+    """Shortest text that reads back as ``value``: ``1``, ``-2``, ``0.5``, ``1e-07``."""
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"cannot print the non-finite number {v}")
+    if v.is_integer() and abs(v) < 1e16:
+        return str(int(v))
+    return repr(v)
+
+
+def interval_text(interval: Interval) -> str:
+    """``[a,b]``, ``[a,b)``, ``[a,inf]``, or ``""`` for the horizon ``[0,inf]``."""
+    if interval.hi is None:
+        return "" if interval.lo == 0 else f"[{num_text(interval.lo)},inf]"
+    close = ")" if interval.hi_open else "]"
+    return f"[{num_text(interval.lo)},{num_text(interval.hi)}{close}"
+
+
+# --------------------------------------------------------------------------- expressions
+
+_ADD, _MUL, _NEG, _POW, _ATOM = 1, 2, 3, 4, 5
+
+
+def _expr_prec(e: Expr) -> int:
+    if isinstance(e, BinOp):
+        return {"+": _ADD, "-": _ADD, "*": _MUL, "/": _MUL, "^": _POW}[e.op]
+    if isinstance(e, Neg) or (isinstance(e, Num) and e.value < 0):
+        return _NEG
+    return _ATOM
+
+
+def _wrap(e: Expr, min_prec: int) -> str:
+    text = expr_text(e)
+    return text if _expr_prec(e) >= min_prec else f"({text})"
+
+
+def expr_text(e: Expr) -> str:
+    """Canonical text of an arithmetic expression."""
+    if isinstance(e, Num):
+        return num_text(e.value)
+    if isinstance(e, Var):
+        return e.name
+    if isinstance(e, Neg):
+        # "-3" would read back as the number -3, so a negated number keeps parentheses
+        inner = f"({expr_text(e.arg)})" if isinstance(e.arg, Num) else _wrap(e.arg, _NEG)
+        return "-" + inner
+    if e.op in "+-":
+        return f"{_wrap(e.left, _ADD)} {e.op} {_wrap(e.right, _MUL)}"
+    if e.op in "*/":
+        return f"{_wrap(e.left, _MUL)}{e.op}{_wrap(e.right, _NEG)}"
+    return f"{_wrap(e.left, _ATOM)}^{_wrap(e.right, _NEG)}"
+
+
+# --------------------------------------------------------------------------- formulas
+
+
+def _is_tight(f: Formula) -> bool:
+    """Formulas that need no parentheses as the operand of a unary operator."""
+    return isinstance(f, (BoolConst, Ref, Not, Always, Eventually))
+
+
+def _unary_operand(f: Formula) -> str:
+    text = to_text(f)
+    return text if _is_tight(f) else f"({text})"
+
+
+def _chain_arg(f: Formula) -> str:
+    """An argument of an ``&``/``|`` chain: nested chains and ``U`` are parenthesised."""
+    text = to_text(f)
+    return f"({text})" if isinstance(f, (And, Or, Until)) else text
+
+
+def _until_arg(f: Formula) -> str:
+    text = to_text(f)
+    return text if isinstance(f, (BoolConst, Ref, Not)) else f"({text})"
+
+
+def to_text(f: Formula) -> str:
+    """Canonical text of ``f`` (``Ref`` prints as its name)."""
+    if isinstance(f, BoolConst):
+        return "true" if f.value else "false"
+    if isinstance(f, Predicate):
+        return f"{expr_text(f.lhs)} {f.op} {expr_text(f.rhs)}"
+    if isinstance(f, Ref):
+        return f.name
+    if isinstance(f, Not):
+        return "!" + _unary_operand(f.arg)
+    if isinstance(f, (Always, Eventually)):
+        head = ("G" if isinstance(f, Always) else "F") + interval_text(f.interval)
+        body = _unary_operand(f.arg)
+        return head + body if body.startswith("(") else f"{head} {body}"
+    if isinstance(f, Until):
+        return f"{_until_arg(f.left)} U{interval_text(f.interval)} {_until_arg(f.right)}"
+    sep = " & " if isinstance(f, And) else " | "
+    return sep.join(_chain_arg(a) for a in f.args)
+
+
+# --------------------------------------------------------------------------- spec
+
+
+def to_spec_dict(
+    f: Formula, predicates: Mapping[str, str], *, time_unit: TimeUnit = "step"
+) -> dict[str, object]:
+    """A spec JSON for ``f`` with only the ``predicates`` entries it needs.
+
+    An entry is needed if ``f`` refers to it, or a needed entry's text names it
+    (transitively; this covers expression aliases, which the AST inlines). Region names
+    stay bare: the mission defines them. Entries keep the order of ``predicates``.
+    """
+    needed: set[str] = {name for name in refs(f) if name in predicates}
+    todo = list(needed)
+    while todo:
+        name = todo.pop()
+        for tok in tokenize(predicates[name], where=f"atomic_predicates['{name}']"):
+            if tok.kind == "name" and tok.value in predicates and tok.value not in needed:
+                needed.add(tok.value)
+                todo.append(tok.value)
+    return {
+        "stl_formula": to_text(f),
+        "atomic_predicates": {k: v for k, v in predicates.items() if k in needed},
+        "time_unit": time_unit,
+    }

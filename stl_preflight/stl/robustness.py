@@ -1,0 +1,339 @@
+"""Quantitative (robustness) semantics of STL over a sampled trajectory.
+
+The standard space-robustness of Donzé & Maler (the paper's eqs. 4-7), on integer steps
+``0..N-1`` of a signal, returned at *every* step ``t``:
+
+* ``lhs <= rhs`` (or ``<``): ``rho = rhs - lhs``; ``lhs >= rhs`` (or ``>``):
+  ``rho = lhs - rhs`` (strict and non-strict comparisons have the same robustness);
+  ``lhs == rhs``: ``rho = -|lhs - rhs|``. Expressions may be nonlinear (``vx^2 + vy^2``);
+  they are evaluated elementwise with numpy.
+* ``true`` → ``+inf``, ``false`` → ``-inf``; ``Ref`` → its body.
+* ``!φ`` → ``-rho(φ)``; ``φ1 ∧ … ∧ φn`` → ``min``; ``φ1 ∨ … ∨ φn`` → ``max``.
+* ``G[a,b] φ``: ``rho(t) = min_{t' ∈ [t+a, t+b]} rho(φ, t')``.
+* ``F[a,b] φ``: ``rho(t) = max_{t' ∈ [t+a, t+b]} rho(φ, t')``.
+* ``φ1 U[a,b] φ2``:
+  ``rho(t) = max_{t' ∈ [t+a, t+b]} min(rho(φ2, t'), min_{t'' ∈ [t, t']} rho(φ1, t''))``.
+
+Intervals are inclusive step ranges from :meth:`Interval.to_steps` (``hi=None`` is the
+mission horizon ``horizon_steps``).
+
+**Clipping.** A window that runs past the last sample is clipped at ``N-1``; a window that
+is empty after clipping gives ``G → +inf`` and ``F``/``U → -inf`` (the identities of min
+and max). The value at ``t`` is therefore the standard robustness only when the signal
+holds at least ``t + formula_horizon(f) + 1`` samples; plans and flights are made that
+long, so at ``t = 0`` nothing is clipped. Values at late steps are "as far as the signal
+goes" and should not be read as verdicts.
+
+Complexity: sliding min/max windows use the van Herk / Gil-Werman filter (O(N) per
+operator, vectorised); ``U[a,b]`` is a recursion over the ``b - a + 1`` window offsets,
+each step vectorised over all ``t`` (O(N·(b-a+1))).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+from numpy.typing import NDArray
+
+from stl_preflight.errors import PreflightError, SpecError
+from stl_preflight.stl.ast import (
+    Always,
+    And,
+    BoolConst,
+    Eventually,
+    Expr,
+    Formula,
+    Interval,
+    Neg,
+    Not,
+    Num,
+    Or,
+    Predicate,
+    Ref,
+    TimeUnit,
+    Until,
+    Var,
+)
+
+Array = NDArray[np.float64]
+
+__all__ = ["formula_horizon", "robustness", "robustness_at", "window_max", "window_min"]
+
+
+# --------------------------------------------------------------------------- windows
+
+
+def _sliding_min_full(x: Array, width: int) -> Array:
+    """``out[i] = min(x[i : i + width])`` for ``i = 0 .. len(x) - width`` (van Herk/Gil-Werman).
+
+    The array is cut into blocks of ``width``; within each block a prefix minimum ``g``
+    and a suffix minimum ``h`` are taken, and any window ``[i, i+width-1]`` spans at most
+    two blocks, so its minimum is ``min(h[i], g[i+width-1])``.
+    """
+    n = x.shape[0]
+    if width <= 1:
+        return x.copy()
+    blocks = -(-n // width)
+    padded = np.full(blocks * width, np.inf)
+    padded[:n] = x
+    rows = padded.reshape(blocks, width)
+    g = np.minimum.accumulate(rows, axis=1).reshape(-1)
+    h = np.minimum.accumulate(rows[:, ::-1], axis=1)[:, ::-1].reshape(-1)
+    count = n - width + 1
+    return np.minimum(h[:count], g[width - 1 : width - 1 + count])
+
+
+def window_min(x: Array, a: int, b: int) -> Array:
+    """``out[t] = min_{t' ∈ [t+a, t+b] ∩ [0, N-1]} x[t']``; ``+inf`` where that is empty."""
+    n = x.shape[0]
+    if a > b or a >= n:
+        return np.full(n, np.inf)
+    b = min(b, n - 1)  # [t+a, t+b] ∩ [0, N-1] is the same for every b >= N-1
+    width = b - a + 1
+    # ext[j] = x[a + j] for a + j < n, +inf beyond; windows start at j = t.
+    ext = np.full(n + width - 1, np.inf)
+    ext[: n - a] = x[a:]
+    return _sliding_min_full(ext, width)
+
+
+def window_max(x: Array, a: int, b: int) -> Array:
+    """``out[t] = max_{t' ∈ [t+a, t+b] ∩ [0, N-1]} x[t']``; ``-inf`` where that is empty."""
+    return -window_min(-x, a, b)
+
+
+# --------------------------------------------------------------------------- expressions
+
+
+def _eval_expr(expr: Expr, signals: Mapping[str, Array], n: int) -> Array:
+    if isinstance(expr, Num):
+        return np.full(n, float(expr.value))
+    if isinstance(expr, Var):
+        if expr.name not in signals:
+            present = ", ".join(sorted(signals)) or "none"
+            raise SpecError(
+                f"the formula reads the variable {expr.name!r}, which the trajectory does "
+                f"not have (signals present: {present})",
+                expected="a state variable of the trajectory",
+                fix=f"write the predicate over the trajectory's variables ({present}) "
+                f"or record {expr.name!r} in the trajectory",
+                code="unknown_variable",
+            )
+        return signals[expr.name]
+    if isinstance(expr, Neg):
+        return -_eval_expr(expr.arg, signals, n)
+    left = _eval_expr(expr.left, signals, n)
+    right = _eval_expr(expr.right, signals, n)
+    if expr.op == "+":
+        return left + right
+    if expr.op == "-":
+        return left - right
+    if expr.op == "*":
+        return left * right
+    if expr.op == "/":
+        return left / right
+    return np.power(left, right)
+
+
+def _predicate(p: Predicate, signals: Mapping[str, Array], n: int) -> Array:
+    lhs = _eval_expr(p.lhs, signals, n)
+    rhs = _eval_expr(p.rhs, signals, n)
+    if p.op in ("<=", "<"):
+        out = rhs - lhs
+    elif p.op in (">=", ">"):
+        out = lhs - rhs
+    else:
+        out = -np.abs(lhs - rhs)
+    return np.asarray(np.broadcast_to(out, (n,)), dtype=np.float64)
+
+
+# --------------------------------------------------------------------------- formulas
+
+
+class _Evaluator:
+    """One evaluation of one formula over one trajectory (memoised per node object)."""
+
+    def __init__(
+        self,
+        signals: Mapping[str, Array],
+        n: int,
+        time_unit: TimeUnit,
+        time_step_s: float,
+        horizon_steps: int,
+    ) -> None:
+        self.signals = signals
+        self.n = n
+        self.time_unit: TimeUnit = time_unit
+        self.time_step_s = time_step_s
+        self.horizon_steps = horizon_steps
+        # keyed by id(): structural hashing of deep frozen trees is O(size) per lookup;
+        # the node is stored alongside so its id cannot be reused while we run.
+        self.memo: dict[int, tuple[Formula, Array]] = {}
+
+    def steps(self, interval: Interval) -> tuple[int, int]:
+        return interval.to_steps(self.time_unit, self.time_step_s, self.horizon_steps)
+
+    def rho(self, f: Formula) -> Array:
+        hit = self.memo.get(id(f))
+        if hit is not None and hit[0] is f:
+            return hit[1]
+        out = self._rho(f)
+        self.memo[id(f)] = (f, out)
+        return out
+
+    def _rho(self, f: Formula) -> Array:
+        n = self.n
+        if isinstance(f, BoolConst):
+            return np.full(n, np.inf if f.value else -np.inf)
+        if isinstance(f, Predicate):
+            return _predicate(f, self.signals, n)
+        if isinstance(f, Ref):
+            return self.rho(f.body)
+        if isinstance(f, Not):
+            return -self.rho(f.arg)
+        if isinstance(f, And):
+            return np.minimum.reduce([self.rho(g) for g in f.args])
+        if isinstance(f, Or):
+            return np.maximum.reduce([self.rho(g) for g in f.args])
+        if isinstance(f, Always):
+            a, b = self.steps(f.interval)
+            return window_min(self.rho(f.arg), a, b)
+        if isinstance(f, Eventually):
+            a, b = self.steps(f.interval)
+            return window_max(self.rho(f.arg), a, b)
+        if isinstance(f, Until):
+            a, b = self.steps(f.interval)
+            return self._until(self.rho(f.left), self.rho(f.right), a, b)
+        raise TypeError(f"not an STL formula node: {f!r}")
+
+    def _until(self, r1: Array, r2: Array, a: int, b: int) -> Array:
+        """``max_{k=a..b} min(r2[t+k], m_k[t])`` with ``m_k[t] = min r1[t..t+k]``.
+
+        ``m_a`` is a sliding window minimum; ``m_{k+1} = min(m_k, r1[t+k+1])``. Past the
+        signal end ``r2`` is ``-inf`` (clipping), so such ``t'`` never win the max.
+        """
+        n = self.n
+        if a > b or a >= n:
+            return np.full(n, -np.inf)
+        b = min(b, n - 1)  # offsets past the signal end only ever see the -inf padding
+        r1_ext = np.full(n + b + 1, np.inf)
+        r1_ext[:n] = r1
+        r2_ext = np.full(n + b + 1, -np.inf)
+        r2_ext[:n] = r2
+        running = window_min(r1, 0, a)  # min r1[t .. t+a] (clipped: +inf padding)
+        best = np.minimum(running, r2_ext[a : a + n])
+        for k in range(a + 1, b + 1):
+            running = np.minimum(running, r1_ext[k : k + n])
+            np.maximum(best, np.minimum(running, r2_ext[k : k + n]), out=best)
+        return best
+
+
+def _signals(signals: Mapping[str, object]) -> tuple[dict[str, Array], int]:
+    if not signals:
+        raise PreflightError(
+            "the trajectory has no signals",
+            fix="pass a mapping of state variable → 1-D array of samples, e.g. {'x': xs, 'y': ys}",
+            code="empty_signals",
+        )
+    arrays: dict[str, Array] = {}
+    lengths: dict[str, int] = {}
+    for name, values in signals.items():
+        arr = np.asarray(values, dtype=np.float64)
+        if arr.ndim != 1:
+            raise PreflightError(
+                f"signal {name!r} has shape {arr.shape}; every signal must be a 1-D array of samples",
+                fix="pass one 1-D array per state variable (steps 0..N-1)",
+                code="bad_signal",
+            )
+        arrays[name] = arr
+        lengths[name] = arr.shape[0]
+    if len(set(lengths.values())) != 1:
+        raise PreflightError(
+            f"signals have different lengths: {lengths}",
+            fix="sample every state variable at the same steps 0..N-1",
+            code="bad_signal",
+        )
+    n = next(iter(lengths.values()))
+    if n == 0:
+        raise PreflightError(
+            "the trajectory has zero samples",
+            fix="pass at least one sample per state variable",
+            code="bad_signal",
+        )
+    return arrays, n
+
+
+def robustness(
+    f: Formula,
+    signals: Mapping[str, object],
+    *,
+    time_unit: TimeUnit = "step",
+    time_step_s: float = 1.0,
+    horizon_steps: int,
+) -> Array:
+    """Robustness ``rho(f, t)`` at every step ``t = 0..N-1`` of the trajectory.
+
+    ``signals`` maps each state variable to a 1-D array of its samples at steps
+    ``0..N-1`` (all of equal length ``N``). ``time_unit``/``time_step_s`` convert the
+    formula's intervals to steps; ``horizon_steps`` is what an open-ended interval
+    (``hi=None``) means. Windows are clipped at the signal end (see the module docstring).
+    A variable the trajectory lacks raises :class:`SpecError` naming it and the signals
+    present. Division by zero follows IEEE (``±inf``/``nan``) without warnings.
+    """
+    arrays, n = _signals(signals)
+    evaluator = _Evaluator(arrays, n, time_unit, time_step_s, horizon_steps)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        out = evaluator.rho(f)
+    return np.array(out, dtype=np.float64, copy=True)
+
+
+def robustness_at(
+    f: Formula,
+    signals: Mapping[str, object],
+    t: int = 0,
+    *,
+    time_unit: TimeUnit = "step",
+    time_step_s: float = 1.0,
+    horizon_steps: int,
+) -> float:
+    """``rho(f, t)`` as a float (``t = 0``: the spec's verdict on the whole trajectory)."""
+    rho = robustness(
+        f, signals, time_unit=time_unit, time_step_s=time_step_s, horizon_steps=horizon_steps
+    )
+    if not 0 <= t < rho.shape[0]:
+        raise PreflightError(
+            f"step {t} is outside the trajectory (steps 0..{rho.shape[0] - 1})",
+            fix=f"ask for a step between 0 and {rho.shape[0] - 1}",
+            code="bad_step",
+        )
+    return float(rho[t])
+
+
+def formula_horizon(
+    f: Formula, *, time_unit: TimeUnit = "step", time_step_s: float = 1.0, horizon_steps: int
+) -> int:
+    """Steps of signal needed beyond ``t`` to evaluate ``f`` at ``t`` without clipping.
+
+    ``hrz(state formula) = 0``; ``hrz(G[a,b]φ) = hrz(F[a,b]φ) = b + hrz(φ)``;
+    ``hrz(φ1 U[a,b] φ2) = b + max(hrz(φ1), hrz(φ2))``; boolean operators take the max.
+    A trajectory of ``formula_horizon(f) + 1`` samples evaluates ``f`` at ``t = 0`` exactly.
+    """
+
+    def hrz(g: Formula) -> int:
+        if isinstance(g, (BoolConst, Predicate)):
+            return 0
+        if isinstance(g, Ref):
+            return hrz(g.body)
+        if isinstance(g, Not):
+            return hrz(g.arg)
+        if isinstance(g, (And, Or)):
+            return max(hrz(c) for c in g.args)
+        if isinstance(g, (Always, Eventually)):
+            _, b = g.interval.to_steps(time_unit, time_step_s, horizon_steps)
+            return max(b, 0) + hrz(g.arg)
+        if isinstance(g, Until):
+            _, b = g.interval.to_steps(time_unit, time_step_s, horizon_steps)
+            return max(b, 0) + max(hrz(g.left), hrz(g.right))
+        raise TypeError(f"not an STL formula node: {g!r}")
+
+    return hrz(f)

@@ -1,0 +1,124 @@
+"""Argument types and small helpers shared by the tools.
+
+The tools are plain functions over pydantic models (the MCP server, the CLI and the tests
+call the same functions). Their arguments use the annotated types below so that every
+front end publishes the same JSON schema with the same descriptions:
+
+* ``SpecInput``  the paper's LLM output, ``{"stl_formula", "atomic_predicates",
+  "time_unit"}``, as an object or as JSON text (some clients send objects as strings);
+* ``MissionRef`` a bundled mission's name, a path to a .yaml/.json file, or the mission
+  object inline;
+* ``Level``      the decomposition level 0, 1 or 2.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Annotated, Any
+
+from pydantic import Field
+
+from stl_preflight.config import Settings
+from stl_preflight.errors import PreflightError, SpecError
+from stl_preflight.store import Store
+
+SpecInput = Annotated[
+    dict[str, Any] | str,
+    Field(
+        description=(
+            "The STL spec in the paper's format: an object "
+            '{"stl_formula": "G[0,60](!o1 & !o2) & F[0,60](g1)", '
+            '"atomic_predicates": {"o1": "x >= 1 & x <= 4 & y >= 3 & y <= 5"}, '
+            '"time_unit": "step"} (or the same as JSON text). Names that are not in '
+            "atomic_predicates resolve to the mission's region names. time_unit is "
+            '"step" (default) or "s".'
+        )
+    ),
+]
+
+MissionRef = Annotated[
+    str | dict[str, Any],
+    Field(
+        description=(
+            "The mission: a bundled mission's name (school-bus, corridor, half-plane; see "
+            "list_missions), a path to a .yaml/.json mission file, or the mission object inline "
+            "(the format of describe_mission)."
+        )
+    ),
+]
+
+Level = Annotated[
+    int,
+    Field(
+        ge=0,
+        le=2,
+        description=(
+            "Decomposition level: 0 = split G over & only (exact); 1 = also split U into "
+            "G and F (conservative); 2 = also split F over & into G and F (conservative)."
+        ),
+    ),
+]
+
+LEVELS = (0, 1, 2)
+
+
+def check_level(level: int) -> int:
+    """``level`` if it is 0, 1 or 2, else a ``PreflightError`` that says which are allowed."""
+    if isinstance(level, bool) or level not in LEVELS:
+        raise PreflightError(
+            f"decomposition level {level!r} does not exist",
+            fix="use level 0 (exact rules only), 1 (default: also split U) or 2 (also split F over &)",
+            code="bad_level",
+        )
+    return int(level)
+
+
+def spec_mapping(spec: Mapping[str, Any] | str) -> dict[str, Any]:
+    """The spec as a dict: objects are copied, JSON text is parsed.
+
+    A string that is not a JSON object is kept as the formula itself
+    (``{"stl_formula": text}``), so a bare formula works for quick tests.
+    """
+    if isinstance(spec, Mapping):
+        return dict(spec)
+    text = spec.strip()
+    if text.startswith("{"):
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise SpecError(
+                f"the spec is not valid JSON: {exc.msg}",
+                source=text,
+                position=exc.pos,
+                expected="a JSON object with stl_formula and atomic_predicates",
+                fix="send the spec as a JSON object (check quotes, commas and braces near the mark)",
+                where="spec",
+                code="spec_json",
+            ) from exc
+        if not isinstance(data, dict):
+            raise SpecError(
+                "the spec must be a JSON object",
+                fix='send {"stl_formula": "...", "atomic_predicates": {...}}',
+                where="spec",
+                code="spec_json",
+            )
+        return data
+    return {"stl_formula": text}
+
+
+def open_store(settings: Settings) -> Store:
+    """The settings' SQLite store (the file and its folder are created on first use)."""
+    return Store(settings.db_path)
+
+
+_UNSAFE = re.compile(r"[^A-Za-z0-9_.-]+")
+
+
+def picture_path(settings: Settings, stem: str) -> Path:
+    """``settings.pictures_dir / <stem>.png`` with a file-system-safe stem; folder created."""
+    settings.pictures_dir.mkdir(parents=True, exist_ok=True)
+    safe = _UNSAFE.sub("-", stem).strip("-.") or "picture"
+    return settings.pictures_dir / f"{safe}.png"

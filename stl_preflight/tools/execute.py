@@ -1,0 +1,165 @@
+"""The execution tools: ``execute_on_drone``, ``flight_status``, ``abort_flight``.
+
+Gates, in this order; each refusal raises a ``PreflightError`` subclass with the fix, and
+nothing moves (no link is opened before gate 4):
+
+1. the plan exists (``NotFoundError``) and the robustness monitor verified it;
+2. it stays inside the geofence (workspace, altitude band) and within the speed and
+   acceleration limits of the vehicle and the backend;
+3. confirmation: ``confirm`` must be True. The server asks the person through MCP
+   elicitation where the client declares it and then passes ``confirm=True``; other
+   clients must pass it explicitly after showing ``check_flight_gates``' summary;
+4. a vehicle whose *link* does not prove it is a simulator is refused unless the server
+   runs with ``--allow-real-vehicle`` (``Settings.allow_real_vehicle``);
+5. preflight: battery, estimator converged, armable, standing at the plan's start.
+
+**Waiting.** ``wait=True`` (the default) blocks with progress notifications until the
+vehicle has landed, but never longer than ``Settings.flight_wait_max_s`` (wall clock):
+after that it returns an ``in_progress`` report with the ``flight_id`` and the flight
+goes on; ``wait=False`` returns that report at once. Why this hybrid: a short simulated
+flight is then one tool call whose result already holds the post-flight verdict (what
+an LLM handles best), while a long or real flight never runs into a client's request
+timeout (many MCP clients give up after ~60 s and not all show progress) and leaves the
+conversation free for ``flight_status`` and, above all, ``abort_flight``, which must
+work while the vehicle is in the air. The flight runs on a worker thread either way.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from stl_preflight.config import Settings
+from stl_preflight.errors import NotFoundError, VehicleError
+from stl_preflight.store import Store
+from stl_preflight.vehicle.base import FlightPlan
+from stl_preflight.vehicle.flights import MANAGER
+from stl_preflight.vehicle.gates import (
+    check_backend,
+    check_geofence,
+    check_speeds,
+    load_plan,
+    summary,
+)
+from stl_preflight.vehicle.models import FlightProposal, FlightReport
+
+__all__ = [
+    "FlightProposal",
+    "FlightReport",
+    "abort_flight",
+    "check_flight_gates",
+    "execute_on_drone",
+    "flight_status",
+]
+
+ProgressFn = Callable[[float, float | None, str], None]
+
+
+def _offline_gates(
+    plan_id: str, backend: str, uri: str | None, store: Store
+) -> tuple[FlightPlan, list[str]]:
+    check_backend(backend, uri)
+    plan = load_plan(plan_id, store)
+    passed = [f"plan {plan_id} exists and was verified (robustness {plan.robustness})"]
+    check_geofence(plan)
+    passed.append("plan inside the geofence (workspace and altitude band)")
+    check_speeds(plan, backend)
+    passed.append("speeds and accelerations within the vehicle's limits")
+    return plan, passed
+
+
+def check_flight_gates(
+    plan_id: str, backend: str = "sim", uri: str | None = None, *, settings: Settings, store: Store
+) -> FlightProposal:
+    """Gates 1-2 and the confirmation text; raises on refusal. Opens no link."""
+    plan, passed = _offline_gates(plan_id, backend, uri, store)
+    text, speed, area = summary(plan, backend, uri)
+    if backend != "sim":
+        text += " The link must prove it is a simulator" + (
+            " (real vehicles allowed on this server)."
+            if settings.allow_real_vehicle
+            else "; real vehicles are refused on this server."
+        )
+    return FlightProposal(
+        plan_id=plan_id,
+        backend=backend,
+        uri=uri,
+        summary=text,
+        checks_passed=passed,
+        duration_s=plan.duration_s,
+        max_speed_mps=speed,
+        area=area,
+    )
+
+
+def execute_on_drone(
+    plan_id: str,
+    backend: str = "sim",
+    uri: str | None = None,
+    confirm: bool = False,
+    *,
+    wait: bool = True,
+    disturbance: Mapping[str, Any] | None = None,
+    settings: Settings,
+    store: Store,
+    progress: ProgressFn | None = None,
+) -> FlightReport:
+    """Fly a verified plan (gates in the module docstring); returns the flight report."""
+    proposal = check_flight_gates(plan_id, backend, uri, settings=settings, store=store)
+    if confirm is not True:
+        raise VehicleError(
+            "the flight was not confirmed; nothing was sent to the vehicle. " + proposal.summary,
+            fix="show this summary to the person, and only if they agree call execute_on_drone again with confirm=true",
+            code="not_confirmed",
+        )
+    plan = load_plan(plan_id, store)
+    flight = MANAGER.prepare(
+        plan, backend, uri, settings=settings, store=store, disturbance=disturbance
+    )
+    MANAGER.start(flight)
+    if not wait:
+        return flight.live_report()
+    deadline = time.monotonic() + settings.flight_wait_max_s
+    total = plan.duration_s
+    while not flight.done.wait(0.1):
+        if progress is not None:
+            progress(flight.progress * total, total, flight.message)
+        if time.monotonic() > deadline:
+            report = flight.live_report()
+            report.message += (
+                f" (still flying after {settings.flight_wait_max_s:g} s; follow it with "
+                f"flight_status('{flight.flight_id}'), stop it with abort_flight)"
+            )
+            return report
+    if progress is not None:
+        progress(total, total, flight.message)
+    return flight.live_report()
+
+
+def flight_status(flight_id: str, *, settings: Settings, store: Store) -> FlightReport:
+    """The live report of a flight in progress, or the stored report of a finished one."""
+    flight = MANAGER.get(flight_id)
+    if flight is not None:
+        return flight.live_report()
+    record = store.get("flight", flight_id)
+    return FlightReport.model_validate(record["report"])
+
+
+def abort_flight(flight_id: str, *, settings: Settings, store: Store) -> FlightReport:
+    """Land now (or stop the motors if not yet airborne); returns the report once landed."""
+    flight = MANAGER.abort(flight_id)
+    if flight is None:
+        if store.exists("flight", flight_id):
+            report = FlightReport.model_validate(store.get("flight", flight_id)["report"])
+            report.message = (
+                f"flight already finished ({report.status}); nothing to abort. " + report.message
+            )
+            return report
+        raise NotFoundError(
+            f"no flight with id {flight_id!r}",
+            fix="use a flight_id returned by execute_on_drone",
+            code="unknown_flight",
+        )
+    flight.done.wait(min(settings.flight_wait_max_s, 30.0))
+    return flight.live_report()

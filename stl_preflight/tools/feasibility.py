@@ -1,0 +1,446 @@
+"""``check_feasibility``: the reachability-based STL feasibility filter (the SFF).
+
+Pipeline: load the mission, parse the spec against it, lint, decompose (level 0/1/2),
+then per subformula a proof-carrying check (``reach.check``: state formula, witness,
+empty target, tube on a grid), reasons for infeasible pieces (``reach.reasons``), the
+automatic re-check of the un-split parent of an infeasible piece that came from a
+conservative rule, pictures, and the overall verdict:
+
+* ``infeasible`` — some piece is infeasible and that speaks for the original spec
+  (the piece came from exact rules only, or its re-checked parent is infeasible too);
+* ``marginal`` — no proof either way for some piece (grid value inside the tolerance,
+  or an infeasible conservative piece whose parent is undecided);
+* ``pieces_feasible`` — every piece is feasible on its own (necessary, not sufficient:
+  the paper's footnote);
+* ``feasible`` — a joint witness exists. ``_joint_check`` is the hook where the joint
+  planner check goes (it returns None until the planning room wires it in).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any, Literal
+
+from stl_preflight.config import Settings
+from stl_preflight.errors import MissionError
+from stl_preflight.mission.geometry import region_formula, set_size
+from stl_preflight.mission.lint import lint
+from stl_preflight.mission.loader import load_mission
+from stl_preflight.mission.model import Mission
+from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.reach.abstraction import Model, double_integrator_model, position_model
+from stl_preflight.reach.budget import check_horizon
+from stl_preflight.reach.cache import ResultCache
+from stl_preflight.reach.check import Env, Outcome, check, grid_check, pick_model
+from stl_preflight.reach.pictures import render_tube
+from stl_preflight.reach.reasons import blocking, candidates, earliest_step, reach_target, target_check
+from stl_preflight.reach.report import FeasibilityReport, ParentCheck, Reason, SubformulaResult
+from stl_preflight.reach.solver import ProgressFn, enable_compilation_cache
+from stl_preflight.reach.surfaces import AvoidRegion
+from stl_preflight.reach.tubes import Obstacle, ReachContext, horizon_steps, nnf
+from stl_preflight.stl.ast import Formula, Ref, Spec, unref
+from stl_preflight.stl.decompose import Decomposition, Subformula, decompose
+from stl_preflight.stl.printer import to_text
+from stl_preflight.store import Store
+from stl_preflight.tools.common import check_level
+
+Pictures = Literal["infeasible", "all", "none"] | Sequence[str]
+
+
+def check_feasibility(
+    spec: Mapping[str, Any] | str | Spec,
+    mission: str | Mapping[str, Any] | Mission,
+    level: int = 1,
+    start: Mapping[str, float] | None = None,
+    *,
+    settings: Settings,
+    store: Store | None = None,
+    progress: ProgressFn | None = None,
+    pictures: Pictures = "infeasible",
+) -> FeasibilityReport:
+    """Check every subformula of ``spec`` on ``mission`` from its start (or ``start``)."""
+    timings: dict[str, float] = {}
+    t_all = time.perf_counter()
+    level = check_level(level)
+    m = load_mission(mission)
+    sp = parse_for_mission(spec, m)
+    x0 = start_state(m, start)
+    timings["parse_s"] = time.perf_counter() - t_all
+    t = time.perf_counter()
+    diagnostics = [d.model_dump() for d in lint(sp, m)]
+    timings["lint_s"] = time.perf_counter() - t
+    t = time.perf_counter()
+    dec = decompose(sp, level, horizon_steps=m.horizon_steps, set_size=lambda f: set_size(f, m))
+    timings["decompose_s"] = time.perf_counter() - t
+
+    if settings.reach_cache:
+        enable_compilation_cache(settings.data_dir / "jax-cache")
+    run = _Run(m, sp, x0, settings, ResultCache(store, enabled=settings.reach_cache), progress)
+    for sub in dec.subformulas:
+        check_horizon(horizon_steps(sub.formula, run.context("position")), settings.max_horizon_steps, sub.id)
+
+    t = time.perf_counter()
+    results: list[SubformulaResult] = []
+    outcomes: dict[str, Outcome] = {}
+    n = len(dec.subformulas)
+    for i, sub in enumerate(dec.subformulas):
+        if progress is not None:
+            progress(float(i), float(n), f"checking {sub.id}: {sub.text}")
+        out = run.check_piece(sub.formula)
+        outcomes[sub.id] = out
+        results.append(_result(sub, out))
+    timings["pieces_s"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    parents = [run.parent_check(sub, r) for sub, r in zip(dec.subformulas, results, strict=True) if _needs_parent(sub, r)]
+    timings["parents_s"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    picture_paths = run.pictures(dec, results, outcomes, pictures)
+    timings["pictures_s"] = time.perf_counter() - t
+
+    report = _assemble(m, sp, dec, x0, results, parents, diagnostics, run, picture_paths)
+    if report.verdict == "pieces_feasible":
+        joint = _joint_check(report, sp, m, dec, settings=settings, store=store)
+        if joint is not None:
+            report.joint = joint
+            if joint.get("status") == "feasible":
+                report.verdict = "feasible"
+    timings["total_s"] = time.perf_counter() - t_all
+    report.timings = {k: round(v, 4) for k, v in timings.items()}
+    if store is not None:
+        report.report_id = store.put("report", report.model_dump())
+    if progress is not None:
+        progress(float(n), float(n), f"verdict: {report.verdict}")
+    return report
+
+
+def _joint_check(
+    report: FeasibilityReport, spec: Spec, mission: Mission, dec: Decomposition, *, settings: Settings, store: Store | None
+) -> dict[str, Any] | None:
+    """Hook for the joint witness (planning room): a dict with ``status`` or None."""
+    return None
+
+
+# --------------------------------------------------------------------------- inputs
+
+
+def start_state(mission: Mission, start: Mapping[str, float] | None) -> dict[str, float]:
+    """The mission start overridden by ``start``; a ``MissionError`` if it leaves the workspace."""
+    names = mission.state_vars
+    x0 = mission.start.as_dict(names)
+    for key, value in (start or {}).items():
+        if key not in names:
+            raise MissionError(
+                f"start variable {key!r} is not a state of this vehicle",
+                fix=f"use the state variables {', '.join(names)}",
+                code="bad_start",
+            )
+        x0[key] = float(value)
+    ws = mission.workspace
+    for axis in ("x", "y", "z"):
+        bounds = getattr(ws, axis)
+        if axis in x0 and bounds is not None and not bounds[0] <= x0[axis] <= bounds[1]:
+            raise MissionError(
+                f"the start {axis}={x0[axis]:g} is outside the workspace {axis} in [{bounds[0]:g}, {bounds[1]:g}]",
+                fix=f"give a start with {bounds[0]:g} <= {axis} <= {bounds[1]:g}",
+                code="start_outside_workspace",
+            )
+    vmax = mission.vehicle.max_speed
+    for v in ("vx", "vy", "vz"):
+        if v in x0 and abs(x0[v]) > vmax + 1e-9:
+            raise MissionError(
+                f"the start velocity {v}={x0[v]:g} exceeds the vehicle's max_speed {vmax:g}",
+                fix=f"give |{v}| <= {vmax:g}",
+                code="bad_start",
+            )
+    return x0
+
+
+def _obstacles(mission: Mission, ndim: int) -> tuple[Obstacle, ...]:
+    out = []
+    for r in mission.obstacles():
+        box = None
+        if r.box is not None and len(r.box) >= 2 * ndim:
+            box = tuple(r.box[: 2 * ndim])
+        formula = region_formula(r, mission.state_vars)
+        out.append(Obstacle(r.name, AvoidRegion(r.name, formula, box), mission.active_windows(r)))
+    return tuple(out)
+
+
+# --------------------------------------------------------------------------- the run
+
+
+class _Run:
+    def __init__(
+        self, mission: Mission, spec: Spec, x0: dict[str, float], settings: Settings, cache: ResultCache, progress: ProgressFn | None
+    ) -> None:
+        self.mission, self.spec, self.x0, self.settings, self.cache = mission, spec, x0, settings, cache
+        self.progress = progress
+        self._contexts: dict[str, ReachContext] = {}
+        self.models: dict[str, Model] = {}
+        veh = mission.vehicle
+        can_rest = not veh.is_double or all(abs(x0.get(v, 0.0)) < 1e-12 for v in ("vx", "vy", "vz"))
+        self.env = Env(x0, can_rest, self.context, settings.reach_confirm_4d)
+
+    def context(self, which: str) -> ReachContext:
+        if which not in self._contexts:
+            model = position_model(self.mission, self.settings) if which == "position" else double_integrator_model(self.mission, self.settings)
+            self.models[which] = model
+            npos = 3 if model.grid.names[:3] == ("x", "y", "z") else 2
+            self._contexts[which] = ReachContext(
+                self.mission, model.grid, model.dynamics, model.method, _obstacles(self.mission, npos),
+                self.spec.time_unit, model.accuracy, self.cache, speed_limit=model.speed_limit,
+                position_names=model.grid.names[:npos],
+            )  # fmt: skip
+        return self._contexts[which]
+
+    # ------------------------------------------------------------------ one piece
+    def check_piece(self, f: Formula) -> Outcome:
+        t0 = time.perf_counter()
+        target = reach_target(nnf(f)) if _nnf_ok(f) else None
+        if target is not None:
+            reason = target_check(target[0], self.context("position"))
+            if reason is not None:
+                return Outcome("infeasible", None, None, "target-check", reasons=[reason], seconds=time.perf_counter() - t0)
+        out = check(f, self.env)
+        if out.verdict == "infeasible" and out.ctx is not None and target is not None:
+            out.reasons += self.reach_reasons(f, target[0], target[2], out)
+        out.seconds = time.perf_counter() - t0
+        return out
+
+    def reach_reasons(self, f: Formula, p: Formula, node: Any, out: Outcome) -> list[Reason]:
+        reasons: list[Reason] = []
+        pos = self.context("position")
+        g = nnf(f)
+        hi_s = horizon_steps(g, pos) * pos.dt
+        a, b = pos.steps(node.interval)
+        tol = out.tol
+
+        def feasible_without(ctx: ReachContext) -> bool:
+            sub = grid_check(g, self.env, ctx)
+            return sub.verdict == "feasible"
+
+        if out.ctx is pos or pick_model(g, self.env) == "position":
+            cands = candidates(pos, self.x0, p, hi_s, self.settings.reach_max_blocking_candidates)
+            blocked = blocking(pos, feasible_without, cands) if cands else None
+            if blocked:
+                names = ", ".join(blocked)
+                single = len(blocked) > 0 and all(feasible_without(pos.without([c])) for c in blocked[:1])
+                how = "each of them alone" if single and len(blocked) > 1 else "together"
+                reasons.append(Reason(
+                    kind="blocked_by", regions=sorted(blocked),
+                    message=f"removing {names} ({how if len(blocked) > 1 else 'alone'}) would make it feasible",
+                ))  # fmt: skip
+            if isinstance(unref(g), type(node)) and is_eventually(node):
+                limit = min(self.settings.max_horizon_steps, max(2 * self.mission.horizon_steps, 2 * b, b + 10))
+                lo = (tol.lo if tol is not None else 0.05)
+                k = earliest_step(pos, self.x0, p, a, limit, lo)
+                bound = self.mission.vehicle.is_double
+                if k is None:
+                    reasons.append(Reason(
+                        kind="deadline", never_within_steps=limit,
+                        message=f"the target cannot be reached at any step up to {limit}",
+                    ))  # fmt: skip
+                elif k > b:
+                    reasons.append(Reason(
+                        kind="deadline", earliest_step=k, lower_bound=bound,
+                        message=(f"the earliest feasible deadline is {'at least ' if bound else ''}step {k} "
+                                 f"(the window ends at step {b})"),
+                    ))  # fmt: skip
+        return reasons
+
+    # ------------------------------------------------------------------ parents
+    def parent_check(self, sub: Subformula, r: SubformulaResult) -> ParentCheck:
+        assert sub.parent is not None  # guarded by _needs_parent
+        out = self.check_piece(sub.parent)
+        conservative = [x for x in sub.rules if x not in ("conjunct", "split_always")]
+        speaks = len(conservative) == 1
+        text = sub.parent_text or to_text(sub.parent)
+        if out.verdict == "infeasible":
+            r.conclusive = speaks
+            sentence = f"Its un-split parent {text} is infeasible too" + (
+                ", so the original spec is infeasible." if speaks else " (itself below another conservative split)."
+            )
+        elif out.verdict == "feasible":
+            r.conclusive = False
+            sentence = f"Its un-split parent {text} is feasible: the infeasibility comes from the level-{sub.rules} split, not from the spec."
+            sentence = f"Its un-split parent {text} is feasible: only the conservative split made {sub.id} infeasible."
+        else:
+            r.conclusive = False
+            sentence = f"Its un-split parent {text} is marginal (undecided on this grid)."
+        r.reasons.append(Reason(kind="conservative_split", parent_verdict=out.verdict, message=sentence))
+        r.sentence += " " + sentence
+        return ParentCheck(
+            id=sub.id, parent_text=text, verdict=out.verdict, value_at_start=_round(out.value),
+            method=out.method, speaks_for_original=speaks, sentence=sentence,
+        )  # fmt: skip
+
+    # ------------------------------------------------------------------ pictures
+    def pictures(
+        self, dec: Decomposition, results: list[SubformulaResult], outcomes: dict[str, Outcome], which: Pictures
+    ) -> list[str]:
+        if which == "none":
+            return []
+        paths = []
+        for sub, r in zip(dec.subformulas, results, strict=True):
+            wanted = which == "all" or (which == "infeasible" and r.verdict == "infeasible") or (
+                not isinstance(which, str) and sub.id in which
+            )
+            if not wanted:
+                continue
+            out = outcomes[sub.id]
+            if out.values is None or out.ctx is None:
+                try:
+                    g = nnf(sub.formula)
+                    out = grid_check(g, self.env, self.context(pick_model(g, self.env)))
+                except (ValueError, TypeError):
+                    continue
+                if out.values is None or out.ctx is None:
+                    continue
+            blocked = [n for reason in r.reasons if reason.kind == "blocked_by" for n in reason.regions]
+            target = None
+            tgt = reach_target(nnf(sub.formula)) if _nnf_ok(sub.formula) else None
+            if tgt is not None:
+                target = out.ctx.surface(tgt[0])
+            name = f"{self.mission.name}-{_slug(sub.text)}-{out.ctx.method}.png"
+            path = render_tube(
+                Path(self.settings.pictures_dir) / name, self.mission, out.ctx.grid, out.values, self.x0,
+                title=f"{sub.id}: {sub.text} — {r.verdict}", target=target, highlight=blocked,
+            )  # fmt: skip
+            r.picture = str(path)
+            paths.append(str(path))
+        return paths
+
+
+def is_eventually(node: Any) -> bool:
+    from stl_preflight.stl.ast import Eventually
+
+    return isinstance(node, Eventually)
+
+
+def _nnf_ok(f: Formula) -> bool:
+    from stl_preflight.reach.tubes import Unsupported
+
+    try:
+        nnf(f)
+    except Unsupported:
+        return False
+    return True
+
+
+def _slug(text: str) -> str:
+    import hashlib
+
+    return hashlib.sha1(text.encode()).hexdigest()[:10]
+
+
+def _round(v: float | None) -> float | None:
+    return None if v is None else round(float(v), 4)
+
+
+def _needs_parent(sub: Subformula, r: SubformulaResult) -> bool:
+    return r.verdict == "infeasible" and not sub.exact and sub.parent is not None
+
+
+def _target_name(f: Formula) -> str:
+    tgt = reach_target(f) if _nnf_ok(f) else None
+    if tgt is None:
+        return "its target"
+    p = tgt[0]
+    return p.name if isinstance(p, Ref) else to_text(p)
+
+
+def _result(sub: Subformula, out: Outcome) -> SubformulaResult:
+    conclusive = out.verdict == "infeasible" and sub.exact
+    reasons = list(out.reasons)
+    if out.verdict == "feasible" and out.necessary_only:
+        reasons.append(Reason(kind="necessary_only", message=_necessary_text(out.method)))
+    return SubformulaResult(
+        id=sub.id, text=sub.text, rule=sub.rule, exact=sub.exact, verdict=out.verdict,
+        value_at_start=_round(out.value), margin=None if out.value is None else _round(-out.value),
+        tolerance=None if out.tol is None else _round(out.tol.hi), conclusive=conclusive,
+        necessary_only=out.necessary_only, method=out.method, reasons=reasons,
+        sentence=_sentence(sub, out), cache_hit=out.cache_hit, seconds=round(out.seconds, 4),
+    )  # fmt: skip
+
+
+def _necessary_text(method: str) -> str:
+    if method.endswith("abstraction"):
+        return "feasible for the speed-limited single-integrator abstraction: necessary for the double integrator, not sufficient"
+    return "feasible as a composition of value functions: a necessary condition"
+
+
+def _sentence(sub: Subformula, out: Outcome) -> str:
+    head = f"{sub.id} ({sub.text})"
+    if out.verdict == "feasible":
+        if out.method == "witness":
+            return f"{head} is feasible: staying at the start satisfies it."
+        slack = "" if out.value is None else f" with {-out.value:.2f} of slack"
+        note = " (necessary condition only)" if out.necessary_only else ""
+        return f"{head} is feasible from the start{slack}{note}."
+    if out.verdict == "marginal":
+        if out.value is None or out.tol is None:
+            return f"{head} could not be decided: {out.reasons[0].message if out.reasons else 'unsupported'}."
+        return (f"{head} is marginal: its grid value {out.value:.3f} lies inside the numerical tolerance "
+                f"(+{out.tol.hi:.3f}/-{out.tol.lo:.3f}); a finer grid (Settings.reach_spacing_m) may decide it.")  # fmt: skip
+    kinds = {r.kind: r for r in out.reasons}
+    tname = _target_name(sub.formula)
+    if "empty_target" in kinds:
+        return f"{head} is infeasible: no point satisfies {tname}."
+    if "target_outside_workspace" in kinds:
+        return f"{head} is infeasible: {tname} lies outside the workspace."
+    if "start_violates" in kinds:
+        where = kinds["start_violates"].regions
+        return f"{head} is infeasible: the start already violates it" + (f" (it lies in {', '.join(where)})." if where else ".")
+    parts = []
+    if "blocked_by" in kinds:
+        parts.append(f"{' and '.join(kinds['blocked_by'].regions)} block every way to {tname}")
+    if "deadline" in kinds:
+        d = kinds["deadline"]
+        if d.earliest_step is not None:
+            parts.append(f"{tname} cannot be reached before step {'≥' if d.lower_bound else ''}{d.earliest_step}")
+        elif "blocked_by" not in kinds:
+            parts.append(f"{tname} cannot be reached within {d.never_within_steps} steps")
+    if not parts:
+        parts.append("no trajectory of the vehicle satisfies it")
+    return f"{head} is infeasible: " + "; ".join(parts) + "."
+
+
+def _assemble(
+    m: Mission, sp: Spec, dec: Decomposition, x0: dict[str, float], results: list[SubformulaResult],
+    parents: list[ParentCheck], diagnostics: list[dict[str, Any]], run: _Run, pictures: list[str],
+) -> FeasibilityReport:  # fmt: skip
+    infeasible = [r.id for r in results if r.verdict == "infeasible" and r.conclusive]
+    inconclusive = [r.id for r in results if r.verdict == "infeasible" and not r.conclusive]
+    marginal = [r.id for r in results if r.verdict == "marginal"]
+    parent_of = {p.id: p for p in parents}
+    undecided = [i for i in inconclusive if parent_of.get(i) is None or parent_of[i].verdict != "feasible"]
+    if infeasible:
+        verdict = "infeasible"
+    elif marginal or undecided:
+        verdict = "marginal"
+    else:
+        verdict = "pieces_feasible"
+    solves = sum(len(c.solves) for c in run._contexts.values())
+    hits = run.cache.hits + sum(1 for c in run._contexts.values() for s in c.solves if s.cache_hit)
+    grid = {
+        k: {"method": mo.method, "shape": list(mo.grid.shape), "spacings": [round(s, 4) for s in mo.grid.spacings],
+            "points": mo.grid.points, "accuracy": mo.accuracy}
+        for k, mo in run.models.items()
+    }  # fmt: skip
+    if verdict == "infeasible":
+        summary = "Infeasible: " + " ".join(r.sentence for r in results if r.id in infeasible)
+    elif verdict == "marginal":
+        summary = "Undecided: " + " ".join(r.sentence for r in results if r.id in marginal + undecided)
+    else:
+        summary = (f"Every one of the {len(results)} pieces is feasible on its own; this is necessary, not "
+                   "sufficient: a joint plan is the witness that makes the spec feasible.")  # fmt: skip
+    return FeasibilityReport(
+        verdict=verdict, infeasible_ids=infeasible, marginal_ids=marginal, inconclusive_ids=inconclusive,
+        summary=summary, mission=m.name, level=dec.level, original=dec.original_text, start=x0,
+        subformulas=results, parent_checks=parents, lint=diagnostics, cache_hits=hits, solves=solves,
+        grid=grid, pictures=pictures,
+    )  # fmt: skip

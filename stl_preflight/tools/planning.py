@@ -1,0 +1,303 @@
+"""The ``plan_mission`` tool: a verified MILP trajectory for a spec on a mission.
+
+Plans from the level-``level`` decomposition of the spec (as the SFF paper does: the
+decomposed conjunction is faster to plan and, the rules being exact or conservative,
+implies the original), re-checks the plan with the robustness monitor on the ORIGINAL
+spec and the map's obstacles, and stores only an accepted plan (``plan_id``). If the
+decomposition is infeasible but was not exact, the original spec is planned too before
+saying ``infeasible`` (a conservative rewrite can lose plans). Statuses:
+
+* ``planned``: a plan the monitor accepted (``plan_id`` set, stored);
+* ``infeasible``: the MILP is proven infeasible (no plan with the margin exists on the
+  planning grid); ``timeout``: no plan found within ``time_limit_s``;
+* ``error``: the solver failed, or its plan was rejected by the monitor (a bug: reported,
+  never stored).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+from stl_preflight.config import Settings
+from stl_preflight.mission.loader import load_mission
+from stl_preflight.mission.model import Mission
+from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.plan.planner import Attempt, plan_pieces, plan_record, planning_steps, solver_stats, waypoints
+from stl_preflight.plan.problem import OBJECTIVES
+from stl_preflight.plan.solve import ProgressFn
+from stl_preflight.stl.ast import Spec
+from stl_preflight.stl.decompose import decompose
+from stl_preflight.stl.printer import to_spec_dict
+from stl_preflight.store import Store
+from stl_preflight.tools.common import check_level, open_store, picture_path, spec_mapping
+
+PlanStatus = Literal["planned", "infeasible", "timeout", "error"]
+
+
+class Waypoint(BaseModel):
+    """One planned sample: time from the start, position, velocity, (input)."""
+
+    t_s: float
+    x: float
+    y: float
+    z: float | None = None
+    vx: float
+    vy: float
+    vz: float | None = None
+    ax: float | None = None
+    ay: float | None = None
+    az: float | None = None
+
+
+class SolverStats(BaseModel):
+    solver: str
+    status: str
+    time_s: float = Field(description="build + solve, seconds")
+    build_s: float
+    solve_s: float
+    nodes: int
+    gap: float | None
+    objective: float | None
+    variables: int
+    binaries: int
+    constraints: int
+    notes: list[str] = []
+
+
+class DecompositionInfo(BaseModel):
+    level: int
+    planned_on: Literal["decomposed", "original"] = Field(
+        description="which formula the MILP planned: the level's conjunction of pieces, or the original spec"
+    )
+    exact: bool = Field(description="the pieces are equivalent to the original (else they imply it)")
+    subformulas: list[dict[str, Any]] = Field(description="id, text, rule, exact of each piece")
+
+
+class Comparison(BaseModel):
+    """Planning the original spec next to the decomposed one (compare_original=True)."""
+
+    original_status: str
+    original_time_s: float
+    decomposed_time_s: float
+    original_robustness: float | None
+    speedup: float | None
+
+
+class PlanResult(BaseModel):
+    """What plan_mission returns."""
+
+    status: PlanStatus
+    message: str
+    plan_id: str | None = Field(None, description="set only for a plan the monitor accepted (stored)")
+    mission: str
+    objective: str
+    robustness: float | None = Field(None, description="robustness of the plan on the ORIGINAL spec (step 0)")
+    map_robustness: float | None = Field(None, description="min distance-like margin to active obstacles")
+    min_margin: float = Field(description="the robustness margin the planner demanded")
+    completion_step: float | None = Field(None, description="objective=earliest: the step of the last eventuality")
+    time_step_s: float = Field(description="seconds between waypoints")
+    horizon_steps: int = Field(description="mission steps planned")
+    waypoints: list[Waypoint] = []
+    decomposition: DecompositionInfo
+    solver: SolverStats
+    approximated: bool = Field(False, description="a nonlinear predicate was planned on an inner polyhedral approximation")
+    notes: list[str] = []
+    comparison: Comparison | None = None
+    pictures: list[str] = []
+
+
+def _as_spec(spec: Spec | Mapping[str, Any] | str, mission: Mission) -> tuple[Spec, dict[str, Any]]:
+    if isinstance(spec, Spec):
+        raw = to_spec_dict(spec.formula, spec.predicate_dict(), time_unit=spec.time_unit)
+        return spec, dict(raw)
+    raw = spec_mapping(spec)
+    return parse_for_mission(raw, mission), raw
+
+
+def _stats(attempt: Attempt) -> SolverStats:
+    s = solver_stats(attempt)
+    return SolverStats(**{k: s[k] for k in SolverStats.model_fields})
+
+
+def plan_mission(
+    spec: Spec | Mapping[str, Any] | str,
+    mission: Mission | Mapping[str, Any] | str | Path,
+    level: int = 1,
+    objective: str = "min_effort",
+    time_limit_s: float = 30.0,
+    solver: str = "auto",
+    *,
+    settings: Settings | None = None,
+    store: Store | None = None,
+    progress: ProgressFn | None = None,
+    compare_original: bool = False,
+    substeps: int = 1,
+    pictures: bool = True,
+) -> PlanResult:
+    """Plan, verify on the original spec, store (see the module docstring).
+
+    ``substeps``: planning steps per mission step (a finer planning grid: waypoints every
+    ``time_step_s / substeps`` seconds; the STL is still evaluated at mission steps).
+    """
+    settings = settings or Settings()
+    t_start = time.perf_counter()
+    level = check_level(level)
+    if objective not in OBJECTIVES:
+        from stl_preflight.errors import SpecError
+
+        raise SpecError(
+            f"unknown objective {objective!r}",
+            where="objective",
+            expected=" | ".join(OBJECTIVES),
+            fix="use objective='min_effort' (default), 'max_robustness' or 'earliest'",
+            code="bad_objective",
+        )
+    m = load_mission(mission)
+    parsed, raw = _as_spec(spec, m)
+    from stl_preflight.mission.geometry import set_size
+
+    dec = decompose(parsed, level, set_size=lambda f: set_size(f, m))
+    pieces = [(s.id, s.formula) for s in dec.subformulas]
+    original = parsed.formula
+    steps = planning_steps([original, *(f for _, f in pieces)], m, parsed.time_unit)
+    margin = float(settings.min_robustness_margin)
+    common: dict[str, Any] = dict(
+        check=original,
+        time_unit=parsed.time_unit,
+        objective=objective,
+        margin=margin,
+        steps=steps,
+        substeps=substeps,
+        solver=solver,
+        mip_gap=settings.plan_mip_gap,
+        threads=settings.solver_threads,
+        progress=progress,
+    )
+    attempt = plan_pieces(pieces, m, time_limit_s=time_limit_s, **common)
+    planned_on: Literal["decomposed", "original"] = "decomposed"
+    notes: list[str] = []
+    if attempt.status == "infeasible" and not dec.exact:
+        remaining = time_limit_s - (time.perf_counter() - t_start)
+        notes.append(
+            f"the level-{level} decomposition is infeasible but conservative; planned the original spec instead"
+        )
+        if remaining > 0.1:
+            attempt = plan_pieces([("original", original)], m, time_limit_s=remaining, **common)
+            planned_on = "original"
+        else:
+            notes.append("no time left to plan the original spec")
+    comparison: Comparison | None = None
+    other: Attempt | None = None
+    if compare_original and planned_on == "decomposed":
+        other = plan_pieces([("original", original)], m, time_limit_s=time_limit_s, **common)
+        comparison = Comparison(
+            original_status=other.status,
+            original_time_s=round(other.total_s, 4),
+            decomposed_time_s=round(attempt.total_s, 4),
+            original_robustness=other.robustness,
+            speedup=round(other.total_s / attempt.total_s, 3) if attempt.total_s > 0 else None,
+        )
+    info = DecompositionInfo(
+        level=level,
+        planned_on=planned_on,
+        exact=dec.exact,
+        subformulas=[{"id": s.id, "text": s.text, "rule": s.rule, "exact": s.exact} for s in dec.subformulas],
+    )
+    prob = attempt.problem
+    base: dict[str, Any] = dict(
+        mission=m.name,
+        objective=objective,
+        min_margin=margin,
+        time_step_s=prob.dynamics.dt_s,
+        horizon_steps=steps,
+        decomposition=info,
+        solver=_stats(attempt),
+        approximated=prob.approximated,
+        comparison=comparison,
+    )
+    notes.extend(attempt.report.notes)
+    notes.extend(prob.notes)
+    x = attempt.x
+    if x is None:
+        status: PlanStatus
+        if attempt.status == "infeasible":
+            status = "infeasible"
+            where = "the original spec" if planned_on == "original" or dec.exact else f"the level-{level} pieces"
+            message = (
+                f"no trajectory satisfies {where} on mission {m.name!r} with robustness margin {margin:g} "
+                f"within {steps} steps (MILP proven infeasible"
+                + (", on an inner approximation of a nonlinear predicate" if prob.approximated else "")
+                + "); run check_feasibility to see which subformulas cannot be met"
+            )
+        elif attempt.status == "timeout":
+            status = "timeout"
+            message = (
+                f"no plan found within {time_limit_s:g} s; raise time_limit_s, or simplify the spec "
+                "(a higher decomposition level plans faster)"
+            )
+        else:
+            status = "error"
+            message = f"the solver failed ({attempt.report.outcome.raw_status}); try solver='highs' or another objective"
+        return PlanResult(status=status, message=message, notes=notes, **base)
+    wps = waypoints(prob, x)
+    result_wps = [Waypoint(**w) for w in wps]
+    completion = prob.completion_step(x)
+    if not attempt.verified:
+        return PlanResult(
+            status="error",
+            message=(
+                f"the solver's plan was rejected by the monitor (robustness {attempt.robustness:.4g} on the "
+                f"original spec, {attempt.map_robustness} against obstacles); it was not stored — this is a bug"
+            ),
+            robustness=attempt.robustness,
+            map_robustness=attempt.map_robustness,
+            notes=notes,
+            **base,
+        )
+    store = store or open_store(settings)
+    record = plan_record(raw, m, attempt, level=level, objective=objective, steps=steps)
+    plan_id = store.put("plan", record)
+    pics: list[str] = []
+    if pictures:
+        pics = _pictures(settings, plan_id, m, attempt, other)
+    rho = attempt.robustness if attempt.robustness is not None else float("nan")
+    message = (
+        f"planned and verified: robustness {rho:.3g} on the original spec (margin {margin:g}), "
+        f"{len(wps)} waypoints every {prob.dynamics.dt_s:g} s; fly it with execute_on_drone(plan_id={plan_id!r})"
+    )
+    return PlanResult(
+        status="planned",
+        message=message,
+        plan_id=plan_id,
+        robustness=attempt.robustness,
+        map_robustness=attempt.map_robustness,
+        completion_step=completion,
+        waypoints=result_wps,
+        notes=notes,
+        pictures=pics,
+        **base,
+    )
+
+
+def _pictures(settings: Settings, plan_id: str, m: Mission, attempt: Attempt, other: Attempt | None) -> list[str]:
+    from stl_preflight.plan.pictures import Track, render_plan_png
+
+    def track(label: str, a: Attempt) -> Track | None:
+        if a.x is None:
+            return None
+        s = a.problem.states(a.x)
+        return Track(label, s[:, 0], s[:, 1], a.problem.substeps)
+
+    tracks = [t for t in (track("plan", attempt),) if t is not None]
+    out = [str(render_plan_png(m, tracks, picture_path(settings, f"{plan_id}"), f"{m.name}: plan {plan_id}"))]
+    if other is not None:
+        both = [t for t in (track("decomposed", attempt), track("original", other)) if t is not None]
+        out.append(
+            str(render_plan_png(m, both, picture_path(settings, f"{plan_id}-compare"), f"{m.name}: decomposed vs original"))
+        )
+    return out

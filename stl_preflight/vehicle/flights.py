@@ -1,0 +1,416 @@
+"""Flights on worker threads, so the server never blocks on a vehicle.
+
+``FlightManager.prepare`` runs the link gates synchronously (connect, the real-vehicle
+gate, preflight): each refusal raises ``VehicleError`` with the link closed and nothing
+armed. ``start`` hands the flight to a worker thread:
+
+    geofence upload → arm → takeoff → timed path (watchdog, abort, progress) → land
+    → close link → post-flight check → flight record + telemetry in SQLite
+
+The worker polls telemetry every ``POLL_S``, stores it in batches, feeds the watchdog
+(freshness, geofence) and honours ``abort`` (land now, or stop the motors if it is not
+flying). Whatever goes wrong inside the worker, its last act is to land the vehicle and
+record the flight as ``failed`` with the reason: that is why its top level catches every
+exception (a silent thread death would leave a vehicle in the air).
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from stl_preflight.config import Settings
+from stl_preflight.errors import PreflightError, VehicleError
+from stl_preflight.store import Store, new_id
+from stl_preflight.vehicle.base import (
+    FlightPlan,
+    Frame,
+    LinkInfo,
+    TelemetrySample,
+    VehicleBackend,
+    geofence_for,
+)
+from stl_preflight.vehicle.models import FlightReport, FlightStatus, TelemetrySummary
+from stl_preflight.vehicle.watchdog import Watchdog
+
+log = logging.getLogger(__name__)
+POLL_S = 0.02
+ProgressFn = Callable[[float, float | None, str], None]
+
+
+def make_backend(
+    name: str, uri: str | None, settings: Settings, disturbance: Mapping[str, Any] | None
+) -> VehicleBackend:
+    frame = Frame(origin_enu_m=settings.vehicle_origin_m, yaw_deg=settings.vehicle_yaw_deg)
+    if name == "sim":
+        from stl_preflight.vehicle.sim import Disturbance, SimBackend
+
+        return SimBackend(
+            time_scale=settings.sim_time_scale, disturbance=Disturbance.from_mapping(disturbance)
+        )
+    if disturbance:
+        raise VehicleError(
+            f"a disturbance can only be injected into the sim backend, not {name!r}",
+            fix="drop the disturbance argument, or fly on backend='sim'",
+            code="bad_disturbance",
+        )
+    if name == "crazyflie":
+        from stl_preflight.vehicle.crazyflie import CrazyflieBackend
+
+        return CrazyflieBackend(str(uri), frame=frame, time_scale=settings.vehicle_time_scale)
+    if name == "mavlink":
+        from stl_preflight.vehicle.mavlink import MavlinkBackend
+
+        return MavlinkBackend(str(uri), frame=frame, time_scale=settings.vehicle_time_scale)
+    raise VehicleError(
+        f"unknown backend {name!r}", fix="use sim, crazyflie or mavlink", code="unknown_backend"
+    )
+
+
+@dataclass
+class Flight:
+    flight_id: str
+    plan: FlightPlan
+    backend_name: str
+    uri: str | None
+    backend: VehicleBackend
+    link: LinkInfo
+    settings: Settings
+    store: Store
+    status: FlightStatus = "in_progress"
+    message: str = "preflight passed; flight starting"
+    events: list[str] = field(default_factory=list)
+    progress: float = 0.0
+    t0: float | None = None
+    samples: list[TelemetrySample] = field(default_factory=list)
+    abort_requested: threading.Event = field(default_factory=threading.Event)
+    done: threading.Event = field(default_factory=threading.Event)
+    report: FlightReport | None = None
+    lock: threading.Lock = field(default_factory=threading.Lock)
+    watchdog_seen: int = 0
+    seq: int = 0
+
+    def event(self, text: str) -> None:
+        with self.lock:
+            self.events.append(text)
+        log.info("flight %s: %s", self.flight_id, text)
+
+    def live_report(self) -> FlightReport:
+        if self.report is not None:
+            return self.report
+        with self.lock:
+            last = self.samples[-1] if self.samples else None
+            return FlightReport(
+                flight_id=self.flight_id,
+                plan_id=self.plan.plan_id,
+                status=self.status,
+                backend=self.backend_name,
+                uri=self.uri,
+                simulated=self.link.simulated,
+                message=self.message,
+                progress=self.progress,
+                telemetry=TelemetrySummary(
+                    samples=len(self.samples),
+                    final_position=None if last is None else [last.x, last.y, last.z],
+                ),
+                events=list(self.events),
+            )
+
+
+class FlightManager:
+    """All flights of this process, by ``flight_id``."""
+
+    def __init__(self) -> None:
+        self._flights: dict[str, Flight] = {}
+        self._lock = threading.Lock()
+
+    def get(self, flight_id: str) -> Flight | None:
+        with self._lock:
+            return self._flights.get(flight_id)
+
+    def prepare(
+        self,
+        plan: FlightPlan,
+        backend_name: str,
+        uri: str | None,
+        *,
+        settings: Settings,
+        store: Store,
+        disturbance: Mapping[str, Any] | None = None,
+    ) -> Flight:
+        """Connect and run the link gates; raises ``VehicleError`` (link closed, nothing moved)."""
+        backend = make_backend(backend_name, uri, settings, disturbance)
+        try:
+            link = backend.connect(settings.link_timeout_s)
+            if not link.simulated and not settings.allow_real_vehicle:
+                raise VehicleError(
+                    f"the vehicle at {uri} is not a simulator ({link.evidence}); real vehicles are refused",
+                    fix="fly it only after reading docs/flying.md, with the server started with --allow-real-vehicle "
+                    "(settings.allow_real_vehicle=True), or point uri at a simulator",
+                    code="real_vehicle_refused",
+                )
+            if not link.simulated and backend.time_scale != 1.0:
+                raise VehicleError(
+                    f"vehicle_time_scale is {backend.time_scale:g} but a real vehicle's clock runs at 1",
+                    fix="set vehicle_time_scale=1 for real vehicles",
+                    code="time_scale",
+                )
+            pre = backend.preflight(
+                plan,
+                min_battery_fraction=settings.min_battery_fraction,
+                start_tolerance_m=settings.start_tolerance_m,
+            )
+            if not pre.ok:
+                raise VehicleError(
+                    "preflight failed: " + "; ".join(pre.problems),
+                    fix="fix the vehicle (charge the battery, wait for the estimator, place it at the plan's start) "
+                    "and call execute_on_drone again",
+                    code="preflight_failed",
+                )
+        except BaseException:
+            backend.close()
+            raise
+        flight = Flight(
+            flight_id=new_id("flight"),
+            plan=plan,
+            backend_name=backend_name,
+            uri=uri,
+            backend=backend,
+            link=link,
+            settings=settings,
+            store=store,
+        )
+        flight.event(
+            f"link: {link.name or backend_name} — simulated={link.simulated} ({link.evidence})"
+        )
+        bat = "?" if pre.battery_fraction is None else f"{pre.battery_fraction:.0%}"
+        flight.event(f"preflight ok: battery {bat}, estimator converged, armable")
+        return flight
+
+    def start(self, flight: Flight) -> None:
+        with self._lock:
+            self._flights[flight.flight_id] = flight
+        _save(flight)
+        threading.Thread(
+            target=_run, args=(flight,), name=f"flight-{flight.flight_id}", daemon=True
+        ).start()
+
+    def abort(self, flight_id: str) -> Flight | None:
+        flight = self.get(flight_id)
+        if flight is not None and not flight.done.is_set():
+            flight.event("abort requested")
+            flight.abort_requested.set()
+        return flight
+
+
+MANAGER = FlightManager()
+
+
+# --------------------------------------------------------------------------- the worker
+def _run(f: Flight) -> None:
+    b = f.backend
+    s = f.settings
+    status: FlightStatus = "completed"
+    flying = False
+    watchdog = Watchdog(
+        timeout_s=s.telemetry_timeout_s,
+        hold_s=s.hold_before_land_s,
+        fence=geofence_for(f.plan.mission),
+        margin_m=s.geofence_margin_m,
+    )
+    try:
+        f.event(b.upload_geofence(watchdog.fence))  # type: ignore[arg-type]
+        if f.abort_requested.is_set():
+            raise _Aborted()
+        b.arm()
+        f.event("armed")
+        alt = f.plan.start[2]
+        flying = True
+        b.takeoff(alt, timeout_s=10.0 + alt / 0.3 / b.time_scale)
+        f.event(f"took off to {alt:g} m")
+        _drain(f, watchdog)
+        if f.abort_requested.is_set():
+            raise _Aborted()
+        f.t0 = b.start_path(f.plan)
+        f.message = "flying the plan"
+        watchdog.arm(time.monotonic())
+        landing = False
+        while not b.path_done() or watchdog.state == "hold":
+            _drain(f, watchdog)
+            action = watchdog.tick(time.monotonic())
+            _forward(f, watchdog)
+            if action == "hold" and not landing:
+                b.hold()
+            if watchdog.state == "land" and not landing:
+                landing = True
+                status = "aborted"
+                f.message = "watchdog: " + watchdog.events[-1]
+                b.land()
+                break
+            if f.abort_requested.is_set():
+                status = "aborted"
+                f.message = "aborted on request; landing"
+                b.land()
+                landing = True
+                break
+            time.sleep(POLL_S)
+        if not landing:
+            f.event("path complete")
+            b.land()
+        f.message = "landing"
+        if not _wait_landed(f, watchdog, alt) and status == "completed":
+            status = "failed"
+        flying = False
+    except _Aborted:
+        status = "aborted"
+        f.message = "aborted on request before the path started"
+        if flying:
+            b.land()
+            _wait_landed(f, watchdog, f.plan.start[2])
+    except Exception as exc:  # the worker's last duty is to get the vehicle down (module docstring)
+        status = "failed"
+        f.message = f"flight failed: {exc}"
+        f.event(f.message)
+        log.exception("flight %s failed", f.flight_id)
+        if flying:
+            try:
+                b.land()
+            except PreflightError as land_exc:
+                f.event(f"land after failure failed: {land_exc}; emergency stop")
+                b.emergency_stop()
+    finally:
+        b.close()
+    _finish(f, status)
+
+
+class _Aborted(Exception):
+    pass
+
+
+def _wait_landed(f: Flight, watchdog: Watchdog, alt: float) -> bool:
+    b = f.backend
+    deadline = time.monotonic() + 15.0 + (alt / 0.2 + 5.0) / b.time_scale
+    while not b.landed() and time.monotonic() < deadline:
+        _drain(f, watchdog)
+        watchdog.tick(time.monotonic())
+        _forward(f, watchdog)
+        time.sleep(POLL_S)
+    _drain(f, watchdog)
+    if b.landed():
+        f.event("landed")
+        return True
+    f.event("landing not confirmed by telemetry before the timeout")
+    return False
+
+
+def _drain(f: Flight, watchdog: Watchdog) -> None:
+    new = f.backend.poll()
+    if not new:
+        return
+    for smp in new:
+        watchdog.sample(smp)
+    _forward(f, watchdog)
+    with f.lock:
+        f.samples.extend(new)
+        if f.t0 is not None and f.plan.duration_s > 0:
+            f.progress = max(0.0, min(1.0, (new[-1].vehicle_time_s - f.t0) / f.plan.duration_s))
+        seq = f.seq
+        f.seq += len(new)
+    f.store.add_telemetry(f.flight_id, [smp.to_dict() for smp in new], seq)
+
+
+def _forward(f: Flight, watchdog: Watchdog) -> None:
+    while f.watchdog_seen < len(watchdog.events):
+        f.event(watchdog.events[f.watchdog_seen])
+        f.watchdog_seen += 1
+
+
+def _finish(f: Flight, status: FlightStatus) -> None:
+    from stl_preflight.vehicle.postflight import check_flight, draw_flight
+
+    pictures: list[str] = []
+    robustness = None
+    complete = False
+    violations = []
+    summary = TelemetrySummary(samples=len(f.samples))
+    if f.t0 is not None:
+        try:
+            result = check_flight(f.plan, f.samples, f.t0)
+            robustness, complete, violations, summary = (
+                result.robustness,
+                result.complete,
+                list(result.violations),
+                result.summary,
+            )
+            path = f.settings.pictures_dir / f"{f.flight_id}-flown.png"
+            pictures.append(
+                str(
+                    draw_flight(
+                        f.plan,
+                        f.samples,
+                        f.t0,
+                        path,
+                        highlight=[v.id[4:] for v in violations if v.id.startswith("map:")],
+                    )
+                )
+            )
+        except PreflightError as exc:
+            f.event(f"post-flight check failed: {exc}")
+    if status == "completed" and f.progress < 0.999:
+        status = "aborted"
+    satisfied = None if robustness is None else bool(robustness >= 0 and complete)
+    verdict = (
+        ""
+        if robustness is None
+        else f"; flown robustness {robustness:.3g} on the original spec"
+        + ("" if complete else " (partial trajectory: not a verdict)")
+    )
+    if violations:
+        verdict += "; violated: " + ", ".join(v.id for v in violations)
+    if status == "completed":
+        f.message = "flight completed" + verdict
+    else:
+        f.message = f"{f.message}{verdict}"
+    f.progress = f.progress if f.t0 is not None else 0.0
+    report = FlightReport(
+        flight_id=f.flight_id,
+        plan_id=f.plan.plan_id,
+        status=status,
+        backend=f.backend_name,
+        uri=f.uri,
+        simulated=f.link.simulated,
+        message=f.message,
+        progress=f.progress,
+        telemetry=summary,
+        robustness=robustness,
+        satisfied=satisfied,
+        complete=complete,
+        violated_ids=[v.id for v in violations],
+        violations=violations,
+        events=list(f.events),
+        pictures=pictures,
+    )
+    f.status = status
+    f.report = report
+    _save(f)
+    f.done.set()
+
+
+def _save(f: Flight) -> None:
+    report = f.live_report()
+    f.store.put(
+        "flight",
+        {
+            "plan_id": f.plan.plan_id,
+            "backend": f.backend_name,
+            "uri": f.uri,
+            "status": report.status,
+            "t0_vehicle_s": f.t0,
+            "report": report.model_dump(mode="json"),
+        },
+        f.flight_id,
+    )

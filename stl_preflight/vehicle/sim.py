@@ -1,0 +1,326 @@
+"""The built-in simulator: deterministic, seeded, faster than real time.
+
+It flies the plan's timed reference ``(p_ref(t), v_ref(t))`` (``FlightPlan.reference``)
+with the mission's vehicle dynamics, integrated with a fixed step ``dt = 0.01 s``
+(semi-implicit Euler) on each horizontal axis:
+
+* double integrator: ``a = sat_A(a_ref + kp (p_ref − p) + kd (v_ref − v)) + d(t)``,
+  ``v ← sat_V(v + a dt)``, ``p ← p + v dt`` with ``|a| ≤ max_accel`` (``A``), ``|v| ≤ max_speed``
+  (``V``), ``kp = 4 s⁻²``, ``kd = 4 s⁻¹``. Wind ``w`` pushes with ``d = w / τ + n``, ``τ = 1 s``
+  (the drag a wind of ``w`` exerts on a vehicle at rest), so a wind stronger than the
+  acceleration budget wins.
+* single integrator: ``v = sat_V(v_ref + kp (p_ref − p)) + w + n``, ``p ← p + v dt`` with
+  ``kp = 2 s⁻¹``.
+
+``n`` is zero-mean Gaussian noise (``noise_std``) from ``numpy.random.default_rng(seed)``:
+the same plan, disturbance and seed give the same flown trajectory (the reference is
+followed in simulated time, whatever the wall clock does). Altitude follows its target at
+``≤ 0.5 m/s``. Telemetry comes at 20 Hz simulated time. The physics thread is paced at
+``time_scale`` simulated seconds per wall second (``Settings.sim_time_scale``).
+
+``link_loss_at_s``/``link_loss_s`` (mission time) silence the telemetry for a while, to
+exercise the freshness watchdog.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from stl_preflight.errors import VehicleError
+from stl_preflight.vehicle.base import (
+    FlightPlan,
+    Geofence,
+    LinkInfo,
+    Preflight,
+    TelemetrySample,
+    Vec3,
+)
+
+DT_S = 0.01
+TELEMETRY_PERIOD_S = 0.05
+CLIMB_MPS = 0.5
+WIND_TAU_S = 1.0
+
+
+@dataclass(frozen=True)
+class Disturbance:
+    """Optional disturbance for the simulator (all in the mission frame)."""
+
+    wind_mps: tuple[float, float] = (0.0, 0.0)
+    noise_std: float = 0.0
+    seed: int = 0
+    link_loss_at_s: float | None = None
+    link_loss_s: float = 0.0
+
+    @classmethod
+    def from_mapping(cls, d: Mapping[str, Any] | None) -> Disturbance:
+        if not d:
+            return cls()
+        unknown = sorted(set(d) - set(cls.__dataclass_fields__))
+        if unknown:
+            raise VehicleError(
+                f"unknown disturbance field(s) {unknown}",
+                fix=f"use only {sorted(cls.__dataclass_fields__)}, e.g. {{'wind_mps': [0.5, 0], 'noise_std': 0.02, 'seed': 1}}",
+                code="bad_disturbance",
+            )
+        wind = tuple(float(v) for v in d.get("wind_mps", (0.0, 0.0)))
+        if len(wind) != 2 or not all(math.isfinite(v) for v in wind):
+            raise VehicleError(
+                f"disturbance wind_mps must be [wx, wy] in m/s, got {d.get('wind_mps')!r}",
+                code="bad_disturbance",
+            )
+        noise = float(d.get("noise_std", 0.0))
+        if noise < 0:
+            raise VehicleError(
+                f"disturbance noise_std must be >= 0, got {noise}", code="bad_disturbance"
+            )
+        at = d.get("link_loss_at_s")
+        return cls(
+            wind_mps=(wind[0], wind[1]),
+            noise_std=noise,
+            seed=int(d.get("seed", 0)),
+            link_loss_at_s=None if at is None else float(at),
+            link_loss_s=float(d.get("link_loss_s", 0.0)),
+        )
+
+
+class SimBackend:
+    """The built-in simulated vehicle (implements ``VehicleBackend``)."""
+
+    name = "sim"
+
+    def __init__(
+        self,
+        *,
+        time_scale: float = 10.0,
+        disturbance: Disturbance | None = None,
+        start: Vec3 | None = None,
+    ) -> None:
+        self.time_scale = max(float(time_scale), 0.1)
+        self.disturbance = disturbance or Disturbance()
+        self._rng = np.random.default_rng(self.disturbance.seed)
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self._start = start
+        self.t = 0.0  # simulated time
+        self.p = [0.0, 0.0, 0.0]
+        self.v = [0.0, 0.0, 0.0]
+        self.armed = False
+        self.phase = "ground"  # ground | takeoff | path | hold | land
+        self._plan: FlightPlan | None = None
+        self._path_t0 = 0.0
+        self._target: list[float] = [0.0, 0.0, 0.0]
+        self._samples: list[TelemetrySample] = []
+        self._next_sample_t = 0.0
+        self.moved = False  # anything commanded that moves the vehicle
+
+    # ------------------------------------------------------------------ lifecycle
+    def connect(self, timeout_s: float) -> LinkInfo:
+        if self._thread is None:
+            self._thread = threading.Thread(target=self._run, name="sim-physics", daemon=True)
+            self._thread.start()
+        return LinkInfo(
+            simulated=True, evidence="built-in simulator (stl_preflight.vehicle.sim)", name="sim"
+        )
+
+    def preflight(
+        self, plan: FlightPlan, *, min_battery_fraction: float, start_tolerance_m: float
+    ) -> Preflight:
+        with self._lock:
+            if self._start is None and self.phase == "ground" and not self.moved:
+                # the simulated vehicle is placed on the ground at the plan's start
+                self.p = [plan.start[0], plan.start[1], 0.0]
+                self._target = list(self.p)
+            pos = tuple(self.p)
+        problems = []
+        dist = math.hypot(pos[0] - plan.start[0], pos[1] - plan.start[1])
+        if dist > start_tolerance_m:
+            problems.append(f"vehicle is {dist:.2f} m from the plan's start {plan.start[:2]}")
+        return Preflight(
+            ok=not problems,
+            battery_fraction=1.0,
+            estimator_ok=True,
+            armable=True,
+            problems=tuple(problems),
+        )
+
+    def upload_geofence(self, fence: Geofence) -> str:
+        return "geofence enforced by the flight watchdog (the simulator has no onboard fence)"
+
+    def arm(self) -> None:
+        with self._lock:
+            self.armed = True
+
+    def takeoff(self, altitude_m: float, timeout_s: float) -> None:
+        with self._lock:
+            if not self.armed:
+                raise VehicleError(
+                    "takeoff refused: the simulated vehicle is not armed", code="not_armed"
+                )
+            self.moved = True
+            self._target = [self.p[0], self.p[1], altitude_m]
+            self.phase = "takeoff"
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline and not self._stop.is_set():
+            with self._lock:
+                if abs(self.p[2] - altitude_m) < 0.02:
+                    self.phase = "hold"
+                    return
+            time.sleep(0.005)
+        raise VehicleError(
+            f"takeoff did not reach {altitude_m} m within {timeout_s:.1f} s", code="takeoff_timeout"
+        )
+
+    def start_path(self, plan: FlightPlan) -> float:
+        with self._lock:
+            self._plan = plan
+            self._path_t0 = self.t
+            self.phase = "path"
+            return self.t
+
+    def path_done(self) -> bool:
+        with self._lock:
+            return (
+                self._plan is not None
+                and self.phase == "path"
+                and self.t - self._path_t0 >= self._plan.duration_s
+            )
+
+    def hold(self) -> None:
+        with self._lock:
+            if self.phase in ("path", "takeoff", "hold"):
+                self._target = list(self.p)
+                self.phase = "hold"
+
+    def land(self) -> None:
+        with self._lock:
+            if self.phase != "ground":
+                self._target = [self.p[0], self.p[1], 0.0]
+                self.phase = "land"
+
+    def emergency_stop(self) -> None:
+        with self._lock:
+            self.armed = False
+            self.phase = "ground"
+            self.p[2] = 0.0
+            self.v = [0.0, 0.0, 0.0]
+
+    def landed(self) -> bool:
+        with self._lock:
+            return self.phase == "ground"
+
+    def poll(self) -> list[TelemetrySample]:
+        with self._lock:
+            out, self._samples = self._samples, []
+        return out
+
+    def close(self) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=2.0)
+
+    @property
+    def position(self) -> Vec3:
+        with self._lock:
+            return (self.p[0], self.p[1], self.p[2])
+
+    # ------------------------------------------------------------------ physics
+    def _run(self) -> None:
+        wall0 = time.monotonic()
+        sim0 = self.t
+        while not self._stop.is_set():
+            with self._lock:
+                for _ in range(5):
+                    self._step()
+                sim_elapsed = self.t - sim0
+            lag = sim_elapsed / self.time_scale - (time.monotonic() - wall0)
+            if lag > 0:
+                time.sleep(lag)
+
+    def _step(self) -> None:
+        v = self._plan.mission.vehicle if self._plan is not None else None
+        if self.phase == "path" and self._plan is not None and v is not None:
+            tm = self.t - self._path_t0
+            (pr, vr) = self._plan.reference(tm)
+            (_, vr2) = self._plan.reference(tm + DT_S)
+            ar = ((vr2[0] - vr[0]) / DT_S, (vr2[1] - vr[1]) / DT_S, (vr2[2] - vr[2]) / DT_S)
+            self._horizontal(pr, vr, ar, v.is_double, v.max_speed, v.accel)
+            self._vertical(pr[2])
+        elif self.phase in ("takeoff", "hold", "land"):
+            tgt = self._target
+            speed = v.max_speed if v is not None else 1.0
+            accel = v.accel if v is not None else 0.5
+            double = v.is_double if v is not None else True
+            self._horizontal(
+                (tgt[0], tgt[1], tgt[2]), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), double, speed, accel
+            )
+            self._vertical(tgt[2])
+            if self.phase == "land" and self.p[2] <= 0.01:
+                self.p[2] = 0.0
+                self.v = [0.0, 0.0, 0.0]
+                self.phase = "ground"
+                self.armed = False
+        self.t += DT_S
+        if self.t + 1e-9 >= self._next_sample_t:
+            self._next_sample_t += TELEMETRY_PERIOD_S
+            if not self._link_lost():
+                self._samples.append(
+                    TelemetrySample(
+                        host_time_s=time.monotonic(),
+                        vehicle_time_s=self.t,
+                        x=self.p[0],
+                        y=self.p[1],
+                        z=self.p[2],
+                        vx=self.v[0],
+                        vy=self.v[1],
+                        vz=self.v[2],
+                        battery_v=4.0,
+                        battery_fraction=1.0,
+                        armed=self.armed,
+                        mode=self.phase,
+                    )
+                )
+
+    def _link_lost(self) -> bool:
+        d = self.disturbance
+        if (
+            d.link_loss_at_s is None
+            or self._plan is None
+            or (self.phase == "ground" and not self.moved)
+        ):
+            return False
+        tm = self.t - self._path_t0
+        return d.link_loss_at_s <= tm < d.link_loss_at_s + d.link_loss_s
+
+    def _horizontal(
+        self, pr: Vec3, vr: Vec3, ar: Vec3, double: bool, vmax: float, amax: float
+    ) -> None:
+        d = self.disturbance
+        airborne = self.p[2] > 0.05 or self.phase == "takeoff"
+        for i in (0, 1):
+            wind = d.wind_mps[i] if airborne else 0.0
+            noise = (
+                float(self._rng.normal(0.0, d.noise_std)) if d.noise_std > 0 and airborne else 0.0
+            )
+            if double:
+                u = ar[i] + 4.0 * (pr[i] - self.p[i]) + 4.0 * (vr[i] - self.v[i])
+                u = min(max(u, -amax), amax)
+                a = u + wind / WIND_TAU_S + noise
+                self.v[i] = min(max(self.v[i] + a * DT_S, -vmax - abs(wind)), vmax + abs(wind))
+            else:
+                u = min(max(vr[i] + 2.0 * (pr[i] - self.p[i]), -vmax), vmax)
+                self.v[i] = u + wind + noise
+            self.p[i] += self.v[i] * DT_S
+
+    def _vertical(self, z_ref: float) -> None:
+        vz = min(max(2.0 * (z_ref - self.p[2]), -CLIMB_MPS), CLIMB_MPS)
+        self.v[2] = vz
+        self.p[2] = max(0.0, self.p[2] + vz * DT_S)

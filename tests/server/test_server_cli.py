@@ -1,0 +1,118 @@
+"""The ``stl-preflight`` command line: scripts, errors as one line and exit status 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from stl_preflight import __version__
+from stl_preflight.server.cli import main, one_line
+from stl_preflight.stl.parser import parse_spec
+
+pytestmark = pytest.mark.timeout(120)
+
+SPEC = {
+    "stl_formula": "G[0,60](!o1 & !o2) & (r1 U[0,30] g1)",
+    "atomic_predicates": {"r1": "x >= 5", "o1": "x >= 1 & x <= 4 & y >= 3 & y <= 5"},
+}
+
+
+def run(script: str, *args: str, data_dir: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [script, *args],
+        capture_output=True,
+        text=True,
+        timeout=100,
+        env={
+            "PATH": "/usr/bin:/bin",
+            "STL_PREFLIGHT_DATA_DIR": str(data_dir),
+            "HOME": str(data_dir),
+        },
+        check=False,
+    )
+
+
+def test_cli_decompose_prints_ids_as_json_and_as_a_table(script: str, tmp_path: Path) -> None:
+    spec = tmp_path / "spec.json"
+    spec.write_text(json.dumps(SPEC))
+    as_json = run(
+        script, "decompose", str(spec), "--mission", "school-bus", "--json", data_dir=tmp_path
+    )
+    assert as_json.returncode == 0, as_json.stderr
+    data = json.loads(as_json.stdout)
+    assert [(s["id"], s["text"], s["exact"]) for s in data["subformulas"]] == [
+        ("s1", "G[0,60] !o1", True),
+        ("s2", "G[0,60] !o2", True),
+        ("s3", "G[0,30] r1", False),
+        ("s4", "F[0,30] g1", False),
+    ]
+    as_table = run(
+        script, "decompose", str(spec), "--mission", "school-bus", "--level", "0", data_dir=tmp_path
+    )
+    assert as_table.returncode == 0, as_table.stderr
+    assert "s3  conjunct" in as_table.stdout and "r1 U[0,30] g1" in as_table.stdout
+
+
+def test_cli_errors_are_one_line_on_stderr_with_exit_status_2(script: str, tmp_path: Path) -> None:
+    broken = tmp_path / "broken.json"
+    broken.write_text(json.dumps({"stl_formula": "G[0,60](!o1 & F g1", "atomic_predicates": {}}))
+    result = run(script, "decompose", str(broken), "--mission", "school-bus", data_dir=tmp_path)
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "never closed" in lines[0] and "Fix:" in lines[0]
+    assert result.stdout == ""
+    missing = run(
+        script,
+        "decompose",
+        str(tmp_path / "nope.json"),
+        "--mission",
+        "school-bus",
+        data_dir=tmp_path,
+    )
+    assert missing.returncode == 2 and "nope.json" in missing.stderr
+    unknown = run(script, "decompose", str(broken), "--mission", "moon-base", data_dir=tmp_path)
+    assert unknown.returncode == 2 and "school-bus" in unknown.stderr
+
+
+def test_cli_version_missions_and_schema(script: str, tmp_path: Path) -> None:
+    version = run(script, "--version", data_dir=tmp_path)
+    assert version.returncode == 0 and version.stdout.strip() == f"stl-preflight {__version__}"
+    missions = run(script, "missions", data_dir=tmp_path)
+    assert missions.returncode == 0
+    assert [ln.split(":")[0] for ln in missions.stdout.splitlines() if not ln.startswith(" ")] == [
+        "corridor",
+        "half-plane",
+        "school-bus",
+    ]
+    schema = run(script, "missions", "--schema", data_dir=tmp_path)
+    assert schema.returncode == 0 and "regions" in json.loads(schema.stdout)["properties"]
+
+
+def test_cli_python_dash_m_runs_the_same_command(tmp_path: Path) -> None:
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "-m", "stl_preflight", "--version"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+    )
+    assert result.returncode == 0 and result.stdout.strip() == f"stl-preflight {__version__}"
+
+
+def test_cli_one_line_keeps_the_message_and_the_fix_but_not_the_caret() -> None:
+    from stl_preflight.errors import SpecError
+
+    with pytest.raises(SpecError) as caught:
+        parse_spec({"stl_formula": "F[0,5] (g1", "atomic_predicates": {"g1": "x >= 1"}})
+    line = one_line(caught.value)
+    assert "\n" not in line and "^" not in line and "Fix:" in line
+
+
+def test_cli_main_returns_2_without_a_command(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main([]) == 2
+    assert "usage" in capsys.readouterr().err
