@@ -37,7 +37,7 @@ class Settings:
     reach_spacing_m: float = 0.1
     reach_spacing_4d_m: float = 0.5
     reach_velocity_points: int = 9
-    reach_accuracy_2d: str = "medium"
+    reach_accuracy_2d: str = "low"
     reach_confirm_4d: bool = False
     reach_cache: bool = True
     reach_max_blocking_candidates: int = 6

@@ -128,6 +128,18 @@ class Region(_Model):
     active_clock: tuple[tuple[str, str], ...] | None = None
     description: str = ""
 
+    @field_validator("name")
+    @classmethod
+    def _not_a_keyword(cls, value: str) -> str:
+        from stl_preflight.stl.lexer import is_keyword
+
+        if is_keyword(value):
+            raise ValueError(
+                f"region name {value!r} is an STL operator word and cannot be referred to in a "
+                f"formula; rename it (e.g. {value + '_region'!r})"
+            )
+        return value
+
     @model_validator(mode="after")
     def _one_shape(self) -> Region:
         given = [k for k in ("box", "polygon", "predicate") if getattr(self, k) is not None]

@@ -108,7 +108,7 @@ def multitarget(t: int = 15, num_obstacles: int = 1, groups: int = 3, per_group:
     return Scenario("multitarget", m, _spec(f"G[0,{t}]({avoid}) & {reach}"), t, args)
 
 
-def door_puzzle(t: int = 25, pairs: int = 2, obstacle_role: str = "area") -> Scenario:
+def door_puzzle(t: int = 35, pairs: int = 2, obstacle_role: str = "area") -> Scenario:
     goal = (14.1, 14.9, 4.1, 5.9)
     obstacles = [(8, 15.01, -0.01, 4), (8, 15.01, 6, 10.01), (3.5, 5, -0.01, 2.5), (-0.01, 2.5, 4, 6), (3.5, 5, 7.5, 10.01)]
     doors = [(12.8, 14, 3.99, 6.01), (11.5, 12.7, 3.99, 6.01), (10.2, 11.4, 3.99, 6.01), (8.9, 10.1, 3.99, 6.01)]

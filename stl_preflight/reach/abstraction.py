@@ -29,7 +29,12 @@ from stl_preflight.config import Settings
 from stl_preflight.errors import BudgetError
 from stl_preflight.mission.model import Mission
 from stl_preflight.reach.budget import Estimate, check_grid, estimate
-from stl_preflight.reach.dynamics import DoubleIntegrator2D, ReachDynamics, SingleIntegrator, cfl_time_step_s
+from stl_preflight.reach.dynamics import (
+    DoubleIntegrator2D,
+    ReachDynamics,
+    SingleIntegrator,
+    cfl_time_step_s,
+)
 from stl_preflight.reach.grids import GridSpec, double_integrator_grid, position_grid
 
 Method = str  # "2d-grid" | "3d-grid" | "2d-abstraction" | "3d-abstraction" | "4d-grid"

@@ -67,7 +67,7 @@ class ResultCache:
         _remember(key, arrays)
         if self.store is not None:
             buf = io.BytesIO()
-            np.savez_compressed(buf, **arrays)
+            np.savez_compressed(buf, **arrays)  # type: ignore[arg-type]
             self.store.cache_put(NAMESPACE, key, buf.getvalue())
 
 

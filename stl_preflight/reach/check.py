@@ -87,6 +87,8 @@ def constant_rho(f: Formula, x0: dict[str, float], ctx: ReachContext) -> float:
         return min(constant_rho(a, x0, ctx) for a in f.args)
     if isinstance(f, Or):
         return max(constant_rho(a, x0, ctx) for a in f.args)
+    if not isinstance(f, (Always, Eventually, Until)):
+        raise TypeError(f"not a formula: {f!r}")
     a, b = ctx.steps(f.interval)
     if a > b:
         return BIG if isinstance(f, Always) else -BIG
@@ -138,13 +140,20 @@ def _check(f: Formula, env: Env, model: str | None) -> Outcome:
     try:
         g = nnf(f)
     except Unsupported as exc:
-        return Outcome("marginal", None, None, "state", reasons=[Reason(kind="unsupported", message=str(exc))])
+        return Outcome(
+            "marginal", None, None, "state", reasons=[Reason(kind="unsupported", message=str(exc))]
+        )
     if is_temporal_free(g):
         r = float(rho(g, x0))
         verdict = EXACT.verdict(-r)
         reasons = []
         if verdict == "infeasible":
-            reasons.append(Reason(kind="start_violates", message="the start state does not satisfy this state formula"))
+            reasons.append(
+                Reason(
+                    kind="start_violates",
+                    message="the start state does not satisfy this state formula",
+                )
+            )
         return Outcome(verdict, -r, EXACT, "state", reasons=reasons)
     which = model or pick_model(g, env)
     ctx = env.context_for(which)
@@ -185,14 +194,17 @@ def grid_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome:
     if verdict == "feasible":
         necessary = _nested(g) or method.endswith("abstraction")
     out = Outcome(verdict, v0, tol, method, necessary, values=values, ctx=ctx, cache_hit=hit)
-    if verdict == "feasible" and method.endswith("abstraction") and env.confirm_4d and not _nested(g):
+    if (
+        verdict == "feasible"
+        and method.endswith("abstraction")
+        and env.confirm_4d
+        and not _nested(g)
+    ):
         try:
             ctx4 = env.context_for("4d")
         except BudgetError:
             return out
-        confirmed = grid_check(g, env, ctx4)
-        if confirmed.verdict != "feasible" or not _nested(g):
-            return confirmed
+        return grid_check(g, env, ctx4)  # the 4-D verdict replaces the necessary-only one
     return out
 
 

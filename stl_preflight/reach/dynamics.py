@@ -107,7 +107,9 @@ class DoubleIntegrator2D(hj.ControlAndDisturbanceAffineDynamics):
 ReachDynamics = SingleIntegrator | DoubleIntegrator2D
 
 
-def cfl_time_step_s(dynamics: ReachDynamics, spacings: tuple[float, ...], cfl: float = 0.75) -> float:
+def cfl_time_step_s(
+    dynamics: ReachDynamics, spacings: tuple[float, ...], cfl: float = 0.75
+) -> float:
     """The Lax-Friedrichs CFL bound ``cfl / sum_i(alpha_i / dx_i)`` in seconds.
 
     hj_reachability computes the same bound from the dissipation coefficients at run

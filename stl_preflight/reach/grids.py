@@ -41,7 +41,9 @@ class GridSpec:
 
     @property
     def spacings(self) -> tuple[float, ...]:
-        return tuple((h - lo) / (n - 1) for lo, h, n in zip(self.lo, self.hi, self.shape, strict=True))
+        return tuple(
+            (h - lo) / (n - 1) for lo, h, n in zip(self.lo, self.hi, self.shape, strict=True)
+        )
 
     def coordinate_vectors(self) -> tuple[np.ndarray, ...]:
         return tuple(
@@ -57,10 +59,15 @@ class GridSpec:
         return _hj_grid(self)
 
     def contains(self, point: dict[str, float]) -> bool:
-        return all(lo <= point[n] <= h for n, lo, h in zip(self.names, self.lo, self.hi, strict=True))
+        return all(
+            lo <= point[n] <= h for n, lo, h in zip(self.names, self.lo, self.hi, strict=True)
+        )
 
     def key(self) -> str:
-        parts = [f"{n}:{lo:.6g}:{h:.6g}:{s}" for n, lo, h, s in zip(self.names, self.lo, self.hi, self.shape, strict=True)]
+        parts = [
+            f"{n}:{lo:.6g}:{h:.6g}:{s}"
+            for n, lo, h, s in zip(self.names, self.lo, self.hi, self.shape, strict=True)
+        ]
         return "|".join(parts)
 
 
@@ -71,7 +78,9 @@ def _hj_grid(spec: GridSpec) -> hj.Grid:
     )
 
 
-def _axis(lo: float, hi: float, spacing: float, margin_cells: int = MARGIN_CELLS) -> tuple[float, float, int]:
+def _axis(
+    lo: float, hi: float, spacing: float, margin_cells: int = MARGIN_CELLS
+) -> tuple[float, float, int]:
     """An axis over ``[lo, hi]`` with at most ``spacing`` between points, extended by a margin."""
     cells = max(2, math.ceil((hi - lo) / spacing - 1e-9))
     step = (hi - lo) / cells
@@ -83,7 +92,9 @@ def position_grid(
 ) -> GridSpec:
     """A grid over the workspace axes ``names`` (``x``, ``y`` [, ``z``])."""
     axes = [_axis(*bounds[n], spacing_m) for n in names]
-    return GridSpec(names, tuple(a[0] for a in axes), tuple(a[1] for a in axes), tuple(a[2] for a in axes))
+    return GridSpec(
+        names, tuple(a[0] for a in axes), tuple(a[1] for a in axes), tuple(a[2] for a in axes)
+    )
 
 
 def double_integrator_grid(

@@ -23,7 +23,7 @@ def xy_slice(grid: GridSpec, values: np.ndarray, start: dict[str, float]) -> np.
     for axis in range(grid.ndim - 1, 1, -1):
         coords = grid.coordinate_vectors()[axis]
         v = float(np.clip(start.get(grid.names[axis], 0.0), coords[0], coords[-1]))
-        i = int(min(np.searchsorted(coords, v, side="right") - 1, len(coords) - 2))
+        i = min(int(np.searchsorted(coords, v, side="right")) - 1, len(coords) - 2)
         w = (v - coords[i]) / (coords[i + 1] - coords[i])
         out = (1 - w) * np.take(out, i, axis=axis) + w * np.take(out, i + 1, axis=axis)
     return np.asarray(out)
@@ -52,8 +52,25 @@ def render_tube(
     if target is not None:
         tplane = xy_slice(grid, target, start)
         if (tplane < 0).any():
-            ax.contour(X, Y, tplane, levels=[0.0], colors=["#31a354"], linewidths=2.0, linestyles="--", zorder=7)
-    ax.plot([start["x"]], [start["y"]], marker="*", markersize=16, color="#d7301f", zorder=8, label="start")
+            ax.contour(
+                X,
+                Y,
+                tplane,
+                levels=[0.0],
+                colors=["#31a354"],
+                linewidths=2.0,
+                linestyles="--",
+                zorder=7,
+            )
+    ax.plot(
+        [start["x"]],
+        [start["y"]],
+        marker="*",
+        markersize=16,
+        color="#d7301f",
+        zorder=8,
+        label="start",
+    )
     ax.text(
         0.01, -0.12,
         "blue: starts from which this piece can be satisfied (t = 0); green dashed: target"

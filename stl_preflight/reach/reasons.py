@@ -14,7 +14,8 @@
   integrator — evolved forward with the obstacles at their mission times) is solved
   once; the earliest step ``k >= a`` at which ``R(k·dt) ∩ S_p ≠ ∅`` is the earliest
   deadline that makes ``F[a,k] p`` feasible (the single integrator can wait inside
-  ``S_p`` for the next step). For the box-bounded single integrator the forward problem is
+  ``S_p`` for the next step). The start is a ball of one cell (a point has no negative
+  values on a grid), so ``k`` errs early by at most ``Δ / v_max`` seconds. For the box-bounded single integrator the forward problem is
   the backward one with the same dynamics (the control set is symmetric), so the same
   solver runs it with solver time ``τ = -t``. For a double integrator this is computed
   on the 2-D abstraction and is a lower bound.
@@ -52,7 +53,11 @@ def target_check(p: Formula, ctx: ReachContext) -> Reason | None:
     ws = ctx.mission.workspace
     names = ctx.position_names
     bounds = {"x": ws.x, "y": ws.y, "z": ws.z or (0.0, 1.0)}
-    mesh = ctx.grid.mesh() if ctx.grid.names == names else position_grid(bounds, names, max(ctx.grid.spacings[:2])).mesh()
+    mesh = (
+        ctx.grid.mesh()
+        if ctx.grid.names == names
+        else position_grid(bounds, names, max(ctx.grid.spacings[:2])).mesh()
+    )
     inside = np.ones(next(iter(mesh.values())).shape, dtype=bool)
     for n in names:
         lo, hi = bounds[n]
@@ -62,11 +67,21 @@ def target_check(p: Formula, ctx: ReachContext) -> Reason | None:
     slack = spacing * math.sqrt(len(names)) / 2
     if float(h[inside].min()) <= slack:
         return None
-    big = {n: (bounds[n][0] - (bounds[n][1] - bounds[n][0]), bounds[n][1] + (bounds[n][1] - bounds[n][0])) for n in names}
+    big = {
+        n: (
+            bounds[n][0] - (bounds[n][1] - bounds[n][0]),
+            bounds[n][1] + (bounds[n][1] - bounds[n][0]),
+        )
+        for n in names
+    }
     coarse = position_grid(big, names, 3 * spacing).mesh()
     if float(surface(p, coarse).min()) <= 3 * slack:
-        return Reason(kind="target_outside_workspace", message="the target lies outside the workspace")
-    return Reason(kind="empty_target", message="no state satisfies the target (its satisfying set is empty)")
+        return Reason(
+            kind="target_outside_workspace", message="the target lies outside the workspace"
+        )
+    return Reason(
+        kind="empty_target", message="no state satisfies the target (its satisfying set is empty)"
+    )
 
 
 def state_positional(p: Formula) -> bool:
@@ -95,7 +110,9 @@ def blocking(
     return removed
 
 
-def candidates(ctx: ReachContext, x0: dict[str, float], p: Formula, hi_s: float, limit: int) -> list[str]:
+def candidates(
+    ctx: ReachContext, x0: dict[str, float], p: Formula, hi_s: float, limit: int
+) -> list[str]:
     """Obstacles active during ``[0, hi_s]``, nearest to the start–target segment first."""
     mesh = ctx.mesh
     h = ctx.surface(p)
@@ -118,7 +135,9 @@ def candidates(ctx: ReachContext, x0: dict[str, float], p: Formula, hi_s: float,
     return [name for _, name in scored[:limit]]
 
 
-def _centre(box: tuple[float, ...] | None, formula: Formula | None, ctx: ReachContext) -> np.ndarray | None:
+def _centre(
+    box: tuple[float, ...] | None, formula: Formula | None, ctx: ReachContext
+) -> np.ndarray | None:
     if box is not None:
         return np.array([(box[0] + box[1]) / 2, (box[2] + box[3]) / 2])
     if formula is None:
@@ -147,20 +166,26 @@ def earliest_step(
     set meets ``S_p``; None if it never does within ``max_steps``."""
     mesh = ctx.mesh
     names = ctx.position_names
-    dist = np.max(np.stack([np.abs(mesh[n] - x0[n]) for n in names]), axis=0).astype(np.float32)
+    # the value must go negative inside the reachable set, so start from a ball of one cell
+    radius = max(ctx.grid.spacings[: len(names)])
+    dist = (np.max(np.stack([np.abs(mesh[n] - x0[n]) for n in names]), axis=0) - radius).astype(
+        np.float32
+    )
     target = ctx.surface(p)
     dt = ctx.dt
     found: list[int] = []
 
     def meets(values: np.ndarray) -> bool:
-        return float(np.min(np.maximum(values, target))) < -tol_lo
+        return float(np.min(np.maximum(values, target))) < 0.0
 
     if a_step <= 0 and meets(np.maximum(dist, ctx.avoid(ctx.active(0.0)))):
         return 0
     stretches = []
     for k in range(max_steps):
         mid = (k + 0.5) * dt
-        stretches.append(Stretch(-k * dt, -(k + 1) * dt, None, ctx.avoid(ctx.active(mid)), label=str(k + 1)))
+        stretches.append(
+            Stretch(-k * dt, -(k + 1) * dt, None, ctx.avoid(ctx.active(mid)), label=str(k + 1))
+        )
 
     def on_boundary(stretch: Stretch, values: np.ndarray) -> None:
         k = int(stretch.label)

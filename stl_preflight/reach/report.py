@@ -31,10 +31,18 @@ class Reason(BaseModel):
 
     kind: ReasonKind
     message: str
-    regions: list[str] = Field(default_factory=list, description="blocking regions (blocked_by, start_violates)")
-    earliest_step: int | None = Field(None, description="earliest deadline (step) that makes the reach feasible")
-    never_within_steps: int | None = Field(None, description="no deadline up to this many steps helps")
-    lower_bound: bool = Field(False, description="earliest_step is a lower bound (abstraction)")
+    regions: list[str] = Field(
+        default_factory=list, description="blocking regions (blocked_by, start_violates)"
+    )
+    earliest_step: int | None = Field(
+        default=None, description="earliest deadline (step) that makes the reach feasible"
+    )
+    never_within_steps: int | None = Field(
+        default=None, description="no deadline up to this many steps helps"
+    )
+    lower_bound: bool = Field(
+        default=False, description="earliest_step is a lower bound (abstraction)"
+    )
     parent_verdict: PieceVerdict | None = None
 
 
@@ -44,12 +52,20 @@ class SubformulaResult(BaseModel):
     rule: str
     exact: bool = Field(description="produced by exact rewrite rules only")
     verdict: PieceVerdict
-    value_at_start: float | None = Field(None, description="grid value h at the start (negative: feasible)")
-    margin: float | None = Field(None, description="-value_at_start, metres of slack")
-    tolerance: float | None = Field(None, description="|value| below this (upper side) is marginal")
+    value_at_start: float | None = Field(
+        default=None, description="grid value h at the start (negative: feasible)"
+    )
+    margin: float | None = Field(default=None, description="-value_at_start, metres of slack")
+    tolerance: float | None = Field(
+        default=None, description="|value| below this (upper side) is marginal"
+    )
     conclusive: bool = Field(description="this verdict speaks for the original spec")
-    necessary_only: bool = Field(False, description="feasible shows a necessary condition only")
-    method: str = Field(description="witness | state | 2d-grid | 2d-abstraction | 3d-grid | 4d-grid | target-check")
+    necessary_only: bool = Field(
+        default=False, description="feasible shows a necessary condition only"
+    )
+    method: str = Field(
+        description="witness | state | 2d-grid | 2d-abstraction | 3d-grid | 4d-grid | target-check"
+    )
     reasons: list[Reason] = Field(default_factory=list)
     sentence: str = ""
     picture: str | None = None
@@ -73,7 +89,10 @@ class FeasibilityReport(BaseModel):
     verdict: OverallVerdict
     infeasible_ids: list[str]
     marginal_ids: list[str] = Field(default_factory=list)
-    inconclusive_ids: list[str] = Field(default_factory=list, description="infeasible pieces whose verdict does not speak for the spec")
+    inconclusive_ids: list[str] = Field(
+        default_factory=list,
+        description="infeasible pieces whose verdict does not speak for the spec",
+    )
     summary: str = ""
     mission: str
     level: int

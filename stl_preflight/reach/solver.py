@@ -160,7 +160,11 @@ def solve(
     converged = False
     for stretch in problem.stretches:
         target = big if stretch.target is None else jnp.asarray(stretch.target, dtype=jnp.float32)
-        constraint = nbig if stretch.constraint is None else jnp.asarray(stretch.constraint, dtype=jnp.float32)
+        constraint = (
+            nbig
+            if stretch.constraint is None
+            else jnp.asarray(stretch.constraint, dtype=jnp.float32)
+        )
         values = _pp(values, target, constraint)
         ident = (id(stretch.target), id(stretch.constraint))
         if not (early_stop and converged and prev_arrays == ident):
@@ -168,7 +172,9 @@ def solve(
         remaining = stretch.t_hi - stretch.t_lo
         while remaining > 1e-9 and not converged:
             step = min(chunk, remaining)
-            values, change = _advance(dynamics, accuracy, hgrid, jnp.float32(step), values, target, constraint)
+            values, change = _advance(
+                dynamics, accuracy, hgrid, jnp.float32(step), values, target, constraint
+            )
             stats.chunks += 1
             stats.substeps += int(np.ceil(step / dt))
             stats.simulated_s += step
@@ -192,4 +198,6 @@ def solve(
 
 def interpolate(grid: GridSpec, values: np.ndarray, point: Sequence[float]) -> float:
     """``grid.interpolate`` (multilinear) of ``values`` at ``point``; nan outside the grid."""
-    return float(grid.hj_grid().interpolate(jnp.asarray(values), jnp.asarray(point, dtype=jnp.float32)))
+    return float(
+        grid.hj_grid().interpolate(jnp.asarray(values), jnp.asarray(point, dtype=jnp.float32))
+    )

@@ -24,7 +24,6 @@ that do not touch keep their positive-width gap (negative values in it).
 from __future__ import annotations
 
 import itertools
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -34,7 +33,6 @@ from stl_preflight.errors import SpecError
 from stl_preflight.stl.ast import (
     Always,
     And,
-    BinOp,
     BoolConst,
     Eventually,
     Expr,
@@ -144,7 +142,9 @@ def boxes_touch(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
     return all(a[2 * k] <= b[2 * k + 1] and b[2 * k] <= a[2 * k + 1] for k in range(len(a) // 2))
 
 
-def box_union_depth(a: tuple[float, ...], b: tuple[float, ...], axes: Sequence[np.ndarray]) -> np.ndarray:
+def box_union_depth(
+    a: tuple[float, ...], b: tuple[float, ...], axes: Sequence[np.ndarray]
+) -> np.ndarray:
     """``dist(x, ∁A ∩ ∁B)`` for closed axis-aligned boxes A, B (0 outside A ∪ B)."""
     faces = []
     for box in (a, b):
@@ -185,7 +185,9 @@ def outside_slabs(bounds: Sequence[tuple[float, float]], pad: float) -> list[Avo
     return out
 
 
-def avoid_surface(regions: Sequence[AvoidRegion], mesh: Values, position_names: Sequence[str]) -> np.ndarray:
+def avoid_surface(
+    regions: Sequence[AvoidRegion], mesh: Values, position_names: Sequence[str]
+) -> np.ndarray:
     """``h_C`` of the union of ``regions`` (positive inside), with touching boxes fused."""
     shape = next(np.shape(v) for v in mesh.values())
     if not regions:
@@ -207,14 +209,17 @@ def avoid_surface(regions: Sequence[AvoidRegion], mesh: Values, position_names: 
 
 
 def lipschitz_estimate(h: np.ndarray, spacings: Sequence[float]) -> float:
-    """``max |grad h|`` (per-axis finite differences, Euclidean norm) over finite values."""
-    sq = np.zeros(h.shape)
+    """``max_i max |dh/dx_i|`` (per-axis finite differences) over finite values.
+
+    Per axis, because the grid errors of ``verdicts.py`` scale with the slope along the
+    grid axes (a box's robustness has slope 1 along each axis, even at its corners).
+    """
+    best = 0.0
     for axis, dx in enumerate(spacings):
         if h.shape[axis] < 2:
             continue
         g = np.abs(np.diff(h, axis=axis)) / dx
-        pad = [(0, 0)] * h.ndim
-        pad[axis] = (0, 1)
-        g = np.pad(g, pad, mode="edge")
-        sq = sq + np.where(g < BIG / 10, g, 0.0) ** 2
-    return float(math.sqrt(float(sq.max()))) if sq.size else 0.0
+        g = g[g < BIG / 10]
+        if g.size:
+            best = max(best, float(g.max()))
+    return best

@@ -49,6 +49,7 @@ sound for infeasibility.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -209,19 +210,25 @@ class ReachContext:
             regions += outside_slabs(bounds, pad)
             h = avoid_surface(regions, self.mesh, self.position_names)
             if self.speed_limit is not None:
-                speed = np.maximum(np.abs(self.mesh["vx"]), np.abs(self.mesh["vy"])) - self.speed_limit
+                speed = (
+                    np.maximum(np.abs(self.mesh["vx"]), np.abs(self.mesh["vy"])) - self.speed_limit
+                )
                 h = np.maximum(h, speed)
             self._surfaces[key] = h.astype(np.float32)
         return self._surfaces[key]
 
     def active(self, t_s: float) -> frozenset[str]:
         return frozenset(
-            o.name for o in self.obstacles if o.name not in self.removed and o.active_at(t_s, self.dt)
+            o.name
+            for o in self.obstacles
+            if o.name not in self.removed and o.active_at(t_s, self.dt)
         )
 
     def active_throughout(self, lo_s: float, hi_s: float) -> frozenset[str]:
         return frozenset(
-            o.name for o in self.obstacles if o.name not in self.removed and o.active_during(lo_s, hi_s, self.dt)
+            o.name
+            for o in self.obstacles
+            if o.name not in self.removed and o.active_during(lo_s, hi_s, self.dt)
         )
 
     def change_points(self, hi_s: float) -> set[float]:
@@ -295,7 +302,9 @@ def horizon_steps(f: Formula, ctx: ReachContext) -> int:
         return max(horizon_steps(a, ctx) for a in f.args)
     if isinstance(f, (Always, Eventually)):
         return max(0, ctx.steps(f.interval)[1]) + horizon_steps(f.arg, ctx)
-    return max(0, ctx.steps(f.interval)[1]) + max(horizon_steps(f.left, ctx), horizon_steps(f.right, ctx))
+    return max(0, ctx.steps(f.interval)[1]) + max(
+        horizon_steps(f.left, ctx), horizon_steps(f.right, ctx)
+    )
 
 
 def value_at_zero(f: Formula, ctx: ReachContext) -> np.ndarray:
@@ -325,12 +334,15 @@ def _value(f: Formula, ctx: ReachContext, span: tuple[float, float] | None) -> n
     raise Unsupported(f"no tube for {type(f).__name__}")
 
 
-def _temporal(f: Always | Eventually | Until, ctx: ReachContext, span: tuple[float, float] | None) -> np.ndarray:
+def _temporal(
+    f: Always | Eventually | Until, ctx: ReachContext, span: tuple[float, float] | None
+) -> np.ndarray:
     dt = ctx.dt
     a, b = ctx.steps(f.interval)
     if a > b:  # an empty window: G is vacuously true, F / U false
         return ctx.const(-BIG if isinstance(f, Always) else BIG)
     lo_s, hi_s = a * dt, b * dt
+
     # inner values: static obstacles over the inner span
     def inner(g: Formula) -> np.ndarray:
         if is_temporal_free(g):
@@ -360,11 +372,15 @@ def _temporal(f: Always | Eventually | Until, ctx: ReachContext, span: tuple[flo
         cuts |= {path_window[0]}
     times = sorted((t for t in cuts if 0.0 <= t <= hi_s), reverse=True)
     stretches: list[Stretch] = []
-    for t_hi, t_lo in zip(times[:-1], times[1:], strict=False):
+    for t_hi, t_lo in itertools.pairwise(times):
         mid = 0.5 * (t_hi + t_lo)
-        stretches.append(_stretch(ctx, t_hi, t_lo, mid, constraint_at, target, (lo_s, hi_s), path, path_window))
+        stretches.append(
+            _stretch(ctx, t_hi, t_lo, mid, constraint_at, target, (lo_s, hi_s), path, path_window)
+        )
     if not stretches:  # a window [0, 0]: only the post-processing at t = 0
-        stretches.append(_stretch(ctx, 0.0, 0.0, 0.0, constraint_at, target, (lo_s, hi_s), path, path_window))
+        stretches.append(
+            _stretch(ctx, 0.0, 0.0, 0.0, constraint_at, target, (lo_s, hi_s), path, path_window)
+        )
     # value at T = b·dt: the last instant of the window
     terminal = target if target is not None else ctx.const(-BIG)
     first = stretches[0]
@@ -383,7 +399,11 @@ def _constraint(
     path_window: tuple[float, float] | None,
 ) -> np.ndarray:
     c = constraint_at(t)
-    if path is not None and path_window is not None and path_window[0] - 1e-9 <= t <= path_window[1] + 1e-9:
+    if (
+        path is not None
+        and path_window is not None
+        and path_window[0] - 1e-9 <= t <= path_window[1] + 1e-9
+    ):
         c = ctx._combine(np.maximum, c, path)
     return c
 

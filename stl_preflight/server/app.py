@@ -12,11 +12,11 @@ PNG as image content.
 
 import json
 import logging
-import typing
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from functools import partial
 from importlib import import_module
+from importlib.util import find_spec
 from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar
 
@@ -110,32 +110,45 @@ def with_pictures(model: BaseModel, *, lead: str | None = None) -> CallToolResul
     return CallToolResult(content=content, structured_content=data)
 
 
-_MISSING: set[str] = set()
-
-
-def _optional(module: str, name: str) -> Callable[..., Any] | None:
-    """``module.name``, or None if ``module`` is not part of this build (its file is absent)."""
+def _available(module: str) -> bool:
+    """Whether ``module`` is part of this build (found without importing it)."""
     try:
-        mod = import_module(module)
-    except ModuleNotFoundError as exc:
-        if exc.name is not None and module.startswith(exc.name):
-            if module not in _MISSING:
-                log.warning("%s is not available in this build (%s)", module, exc)
-                _MISSING.add(module)
-            return None
-        raise
-    fn: Callable[..., Any] = getattr(mod, name)
+        return find_spec(module) is not None
+    except ModuleNotFoundError:
+        return False
+
+
+def _model(module: str, name: str) -> type[BaseModel] | None:
+    """The result model ``module.name`` (a light module: no solver imports), or None if absent."""
+    if not _available(module):
+        log.warning("%s is not available in this build", module)
+        return None
+    model = getattr(import_module(module), name)
+    if not (isinstance(model, type) and issubclass(model, BaseModel)):
+        raise TypeError(f"{module}.{name} is not a pydantic model")
+    return model
+
+
+def _core(module: str, name: str, tool: str) -> Callable[..., Any]:
+    """The core function ``module.name``, imported on first use (in the worker thread)."""
+    if not _available(module):
+        raise _unavailable(tool)
+    fn: Callable[..., Any] = getattr(import_module(module), name)
     return fn
 
 
-def _result_annotation(fn: Callable[..., Any] | None) -> Any:
-    """``Annotated[CallToolResult, <fn's return model>]`` (outputSchema from the model)."""
-    if fn is None:
-        return CallToolResult
-    ret = typing.get_type_hints(fn).get("return")
-    if isinstance(ret, type) and issubclass(ret, BaseModel):
-        return Annotated[CallToolResult, ret]
-    return CallToolResult
+async def run_core(module: str, name: str, tool: str, /, *args: Any, **kwargs: Any) -> Any:
+    """Import ``module.name`` and call it in a worker thread (imports of JAX etc. included)."""
+
+    def call() -> Any:
+        return _core(module, name, tool)(*args, **kwargs)
+
+    return await run_sync(call)
+
+
+def _result_annotation(model: type[BaseModel] | None) -> Any:
+    """``Annotated[CallToolResult, model]``: the outputSchema comes from the model."""
+    return CallToolResult if model is None else Annotated[CallToolResult, model]
 
 
 def _unavailable(tool: str) -> ToolError:
@@ -218,11 +231,14 @@ def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None
 
 
 def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store) -> None:
-    check_core = _optional("stl_preflight.tools.feasibility", "check_feasibility")
-    plan_core = _optional("stl_preflight.tools.planning", "plan_mission")
-    execute_core = _optional("stl_preflight.tools.execute", "execute_on_drone")
-    status_core = _optional("stl_preflight.tools.execute", "flight_status")
-    abort_core = _optional("stl_preflight.tools.execute", "abort_flight")
+    # Result models come from light modules; the core functions (JAX, HiGHS, vehicle links)
+    # are imported on the first call, in the worker thread, so the server starts fast.
+    feasibility = "stl_preflight.tools.feasibility"
+    planning = "stl_preflight.tools.planning"
+    execute = "stl_preflight.tools.execute"
+    report_model = _model("stl_preflight.reach.report", "FeasibilityReport")
+    plan_model = _model(planning, "PlanResult")
+    flight_model = _model("stl_preflight.vehicle.models", "FlightReport")
 
     async def check_feasibility(
         ctx: Context,
@@ -234,14 +250,17 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             Field(description='start state overriding the mission\'s, e.g. {"x": 9.5, "y": 0.5}'),
         ] = None,
         pictures: Annotated[
-            Literal["infeasible", "all", "none"],
-            Field(description="which pieces get a picture of their reachable tube"),
+            Literal["infeasible", "all", "none"] | list[str],
+            Field(
+                description="which pieces get a picture of their reachable tube: infeasible (default), "
+                "all, none, or a list of subformula IDs"
+            ),
         ] = "infeasible",
     ) -> Any:
-        if check_core is None:
-            raise _unavailable("check_feasibility")
-        report = await run_sync(
-            check_core,
+        report = await run_core(
+            feasibility,
+            "check_feasibility",
+            "check_feasibility",
             spec,
             mission,
             level,
@@ -253,7 +272,7 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
         )
         return with_pictures(report)
 
-    check_feasibility.__annotations__["return"] = _result_annotation(check_core)
+    check_feasibility.__annotations__["return"] = _result_annotation(report_model)
     server.add_tool(
         check_feasibility,
         annotations=read_only("Check feasibility"),
@@ -274,22 +293,28 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
         level: Level = 1,
         objective: Annotated[
             Literal["min_effort", "max_robustness", "earliest"],
-            Field(description="min_effort (least control effort, default), max_robustness or earliest"),
+            Field(
+                description="min_effort (least control effort, default), max_robustness or earliest"
+            ),
         ] = "min_effort",
-        time_limit_s: Annotated[float, Field(gt=0, le=600, description="solver time limit, seconds")] = 30.0,
+        time_limit_s: Annotated[
+            float, Field(gt=0, le=600, description="solver time limit, seconds")
+        ] = 30.0,
         solver: Annotated[
             Literal["auto", "highs", "gurobi"],
             Field(description="auto (Gurobi with a full licence, else HiGHS), highs or gurobi"),
         ] = "auto",
         compare_original: Annotated[
             bool,
-            Field(description="also plan the original (undecomposed) spec and draw both trajectories"),
+            Field(
+                description="also plan the original (undecomposed) spec and draw both trajectories"
+            ),
         ] = False,
     ) -> Any:
-        if plan_core is None:
-            raise _unavailable("plan_mission")
-        result = await run_sync(
-            plan_core,
+        result = await run_core(
+            planning,
+            "plan_mission",
+            "plan_mission",
             spec,
             mission,
             level,
@@ -303,7 +328,7 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
         )
         return with_pictures(result)
 
-    plan_mission.__annotations__["return"] = _result_annotation(plan_core)
+    plan_mission.__annotations__["return"] = _result_annotation(plan_model)
     server.add_tool(
         plan_mission,
         annotations=ToolAnnotations(
@@ -348,12 +373,12 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             ),
         ] = True,
     ) -> Any:
-        if execute_core is None:
-            raise _unavailable("execute_on_drone")
         if not confirm and _can_elicit(ctx):
             confirm = await _elicit_confirmation(ctx, plan_id, backend, uri, settings, store)
-        result = await run_sync(
-            execute_core,
+        result = await run_core(
+            execute,
+            "execute_on_drone",
+            "execute_on_drone",
             plan_id,
             backend,
             uri,
@@ -365,7 +390,7 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
         )
         return with_pictures(result)
 
-    execute_on_drone.__annotations__["return"] = _result_annotation(execute_core)
+    execute_on_drone.__annotations__["return"] = _result_annotation(flight_model)
     server.add_tool(
         execute_on_drone,
         annotations=ToolAnnotations(
@@ -388,11 +413,12 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
     async def flight_status(
         flight_id: Annotated[str, Field(description="a flight_id returned by execute_on_drone")],
     ) -> Any:
-        if status_core is None:
-            raise _unavailable("flight_status")
-        return with_pictures(await run_sync(status_core, flight_id, settings=settings, store=store))
+        report = await run_core(
+            execute, "flight_status", "flight_status", flight_id, settings=settings, store=store
+        )
+        return with_pictures(report)
 
-    flight_status.__annotations__["return"] = _result_annotation(status_core)
+    flight_status.__annotations__["return"] = _result_annotation(flight_model)
     server.add_tool(
         flight_status,
         annotations=ToolAnnotations(
@@ -404,11 +430,12 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
     async def abort_flight(
         flight_id: Annotated[str, Field(description="a flight_id returned by execute_on_drone")],
     ) -> Any:
-        if abort_core is None:
-            raise _unavailable("abort_flight")
-        return with_pictures(await run_sync(abort_core, flight_id, settings=settings, store=store))
+        report = await run_core(
+            execute, "abort_flight", "abort_flight", flight_id, settings=settings, store=store
+        )
+        return with_pictures(report)
 
-    abort_flight.__annotations__["return"] = _result_annotation(abort_core)
+    abort_flight.__annotations__["return"] = _result_annotation(flight_model)
     server.add_tool(
         abort_flight,
         annotations=ToolAnnotations(
@@ -432,11 +459,17 @@ async def _elicit_confirmation(
     elicitation request leaves ``confirm`` false, and the execute gate refuses with its
     usual explanation.
     """
-    gates_fn = _optional("stl_preflight.tools.execute", "check_flight_gates")
-    summary = f"Fly plan {plan_id} on backend {backend}?"
-    if gates_fn is not None:
-        gates = await run_sync(gates_fn, plan_id, backend, uri, settings=settings, store=store)
-        summary = str(getattr(gates, "summary", summary))
+    gates = await run_core(
+        "stl_preflight.tools.execute",
+        "check_flight_gates",
+        "execute_on_drone",
+        plan_id,
+        backend,
+        uri,
+        settings=settings,
+        store=store,
+    )
+    summary = str(getattr(gates, "summary", f"Fly plan {plan_id} on backend {backend}?"))
     try:
         answer = await ctx.elicit(summary + "\n\nFly this plan now?", ConfirmFlight)
     except MCPError as exc:

@@ -31,6 +31,11 @@ from mcp_types import CallToolResult, ImageContent, TextContent
 from stl_preflight.server.tables import decomposition_table, diagnostics_table, table
 
 LONG_CALL_S = 900.0
+SIM_TIME_SCALE = (
+    100.0  # simulated seconds per wall second: the 30-minute school-bus flight takes 18 s
+)
+FLIGHT_POLL_S = 2.0
+FLIGHT_WAIT_MAX_S = 600.0
 
 
 @dataclass
@@ -146,8 +151,10 @@ class Demo:
         if data is None:
             return None
         pieces = data.get("subformulas") or data.get("pieces") or []
-        rows = [(p.get("id"), p.get("verdict"), p.get("reason") or p.get("text")) for p in pieces]
-        self.say(table(("ID", "verdict", "reason"), rows, max_width=100))
+        rows = [(p.get("id"), p.get("verdict"), p.get("text"), _reason(p)) for p in pieces]
+        self.say(table(("ID", "verdict", "subformula", "reason"), rows, max_width=90))
+        if data.get("summary"):
+            self.say(str(data["summary"]))
         expected = example.get("expected")
         verdict = data.get("verdict")
         line = f"verdict: {verdict}"
@@ -186,6 +193,18 @@ class Demo:
         )
         if data is None:
             return None
+        waited = 0.0
+        while data.get("status") == "in_progress" and waited < FLIGHT_WAIT_MAX_S:
+            await anyio.sleep(FLIGHT_POLL_S)
+            waited += FLIGHT_POLL_S
+            status = await self.call(
+                f"{mission}-{example['name']}-flight-status",
+                "flight_status",
+                {"flight_id": data["flight_id"]},
+            )
+            if status is None:
+                break
+            data = status
         keys = (
             "flight_id",
             "status",
@@ -207,7 +226,9 @@ class Demo:
         else:
             passes = example.get("expected") in ("feasible", "pieces_feasible")
             if passes:
-                self.say("(check_feasibility gave no verdict; planning because the example is expected feasible)")
+                self.say(
+                    "(check_feasibility gave no verdict; planning because the example is expected feasible)"
+                )
         if not passes:
             return
         plan = await self.plan(mission, example)
@@ -229,6 +250,14 @@ def _text(result: CallToolResult) -> str:
     return "\n".join(c.text for c in result.content if isinstance(c, TextContent))
 
 
+def _reason(piece: dict[str, Any]) -> str:
+    """The plain sentence of a piece's verdict (or its first structured reason)."""
+    if piece.get("sentence"):
+        return str(piece["sentence"])
+    reasons = piece.get("reasons") or []
+    return str(reasons[0].get("message", "")) if reasons else ""
+
+
 def _short(value: Any) -> str:
     if isinstance(value, float):
         return f"{value:.4g}"
@@ -246,7 +275,17 @@ async def run_session(out: Path, stream: TextIO = sys.stdout) -> Demo:
     ):
         params = StdioServerParameters(
             command=sys.executable,
-            args=["-m", "stl_preflight", "serve", "--data-dir", data_dir, "--log-level", "WARNING"],
+            args=[
+                "-m",
+                "stl_preflight",
+                "serve",
+                "--data-dir",
+                data_dir,
+                "--log-level",
+                "WARNING",
+                "--sim-time-scale",
+                str(SIM_TIME_SCALE),
+            ],
             env=dict(os.environ),
         )
         async with (

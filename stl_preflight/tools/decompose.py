@@ -184,7 +184,9 @@ def decompose_stl(
         "conservative": len(pieces) - n_exact,
         **{rule: per_rule.get(rule, 0) for rule in RULE_NOTES},
     }
-    rules_used: set[str] = {r for p in pieces for r in p.rules if r != "conjunct"} | {p.rule for p in pieces}
+    rules_used: set[str] = {r for p in pieces for r in p.rules if r != "conjunct"} | {
+        p.rule for p in pieces
+    }
     return DecomposeResult(
         original=decomposition.original_text,
         level=level,

@@ -35,8 +35,20 @@ from stl_preflight.reach.budget import check_horizon
 from stl_preflight.reach.cache import ResultCache
 from stl_preflight.reach.check import Env, Outcome, check, grid_check, pick_model
 from stl_preflight.reach.pictures import render_tube
-from stl_preflight.reach.reasons import blocking, candidates, earliest_step, reach_target, target_check
-from stl_preflight.reach.report import FeasibilityReport, ParentCheck, Reason, SubformulaResult
+from stl_preflight.reach.reasons import (
+    blocking,
+    candidates,
+    earliest_step,
+    reach_target,
+    target_check,
+)
+from stl_preflight.reach.report import (
+    FeasibilityReport,
+    OverallVerdict,
+    ParentCheck,
+    Reason,
+    SubformulaResult,
+)
 from stl_preflight.reach.solver import ProgressFn, enable_compilation_cache
 from stl_preflight.reach.surfaces import AvoidRegion
 from stl_preflight.reach.tubes import Obstacle, ReachContext, horizon_steps, nnf
@@ -79,7 +91,9 @@ def check_feasibility(
         enable_compilation_cache(settings.data_dir / "jax-cache")
     run = _Run(m, sp, x0, settings, ResultCache(store, enabled=settings.reach_cache), progress)
     for sub in dec.subformulas:
-        check_horizon(horizon_steps(sub.formula, run.context("position")), settings.max_horizon_steps, sub.id)
+        check_horizon(
+            horizon_steps(sub.formula, run.context("position")), settings.max_horizon_steps, sub.id
+        )
 
     t = time.perf_counter()
     results: list[SubformulaResult] = []
@@ -94,7 +108,11 @@ def check_feasibility(
     timings["pieces_s"] = time.perf_counter() - t
 
     t = time.perf_counter()
-    parents = [run.parent_check(sub, r) for sub, r in zip(dec.subformulas, results, strict=True) if _needs_parent(sub, r)]
+    parents = [
+        run.parent_check(sub, r)
+        for sub, r in zip(dec.subformulas, results, strict=True)
+        if _needs_parent(sub, r)
+    ]
     timings["parents_s"] = time.perf_counter() - t
 
     t = time.perf_counter()
@@ -118,7 +136,13 @@ def check_feasibility(
 
 
 def _joint_check(
-    report: FeasibilityReport, spec: Spec, mission: Mission, dec: Decomposition, *, settings: Settings, store: Store | None
+    report: FeasibilityReport,
+    spec: Spec,
+    mission: Mission,
+    dec: Decomposition,
+    *,
+    settings: Settings,
+    store: Store | None,
 ) -> dict[str, Any] | None:
     """Hook for the joint witness (planning room): a dict with ``status`` or None."""
     return None
@@ -175,9 +199,21 @@ def _obstacles(mission: Mission, ndim: int) -> tuple[Obstacle, ...]:
 
 class _Run:
     def __init__(
-        self, mission: Mission, spec: Spec, x0: dict[str, float], settings: Settings, cache: ResultCache, progress: ProgressFn | None
+        self,
+        mission: Mission,
+        spec: Spec,
+        x0: dict[str, float],
+        settings: Settings,
+        cache: ResultCache,
+        progress: ProgressFn | None,
     ) -> None:
-        self.mission, self.spec, self.x0, self.settings, self.cache = mission, spec, x0, settings, cache
+        self.mission, self.spec, self.x0, self.settings, self.cache = (
+            mission,
+            spec,
+            x0,
+            settings,
+            cache,
+        )
         self.progress = progress
         self._contexts: dict[str, ReachContext] = {}
         self.models: dict[str, Model] = {}
@@ -187,7 +223,11 @@ class _Run:
 
     def context(self, which: str) -> ReachContext:
         if which not in self._contexts:
-            model = position_model(self.mission, self.settings) if which == "position" else double_integrator_model(self.mission, self.settings)
+            model = (
+                position_model(self.mission, self.settings)
+                if which == "position"
+                else double_integrator_model(self.mission, self.settings)
+            )
             self.models[which] = model
             npos = 3 if model.grid.names[:3] == ("x", "y", "z") else 2
             self._contexts[which] = ReachContext(
@@ -204,7 +244,14 @@ class _Run:
         if target is not None:
             reason = target_check(target[0], self.context("position"))
             if reason is not None:
-                return Outcome("infeasible", None, None, "target-check", reasons=[reason], seconds=time.perf_counter() - t0)
+                return Outcome(
+                    "infeasible",
+                    None,
+                    None,
+                    "target-check",
+                    reasons=[reason],
+                    seconds=time.perf_counter() - t0,
+                )
         out = check(f, self.env)
         if out.verdict == "infeasible" and out.ctx is not None and target is not None:
             out.reasons += self.reach_reasons(f, target[0], target[2], out)
@@ -228,15 +275,20 @@ class _Run:
             blocked = blocking(pos, feasible_without, cands) if cands else None
             if blocked:
                 names = ", ".join(blocked)
-                single = len(blocked) > 0 and all(feasible_without(pos.without([c])) for c in blocked[:1])
+                single = len(blocked) > 0 and all(
+                    feasible_without(pos.without([c])) for c in blocked[:1]
+                )
                 how = "each of them alone" if single and len(blocked) > 1 else "together"
                 reasons.append(Reason(
                     kind="blocked_by", regions=sorted(blocked),
                     message=f"removing {names} ({how if len(blocked) > 1 else 'alone'}) would make it feasible",
                 ))  # fmt: skip
             if isinstance(unref(g), type(node)) and is_eventually(node):
-                limit = min(self.settings.max_horizon_steps, max(2 * self.mission.horizon_steps, 2 * b, b + 10))
-                lo = (tol.lo if tol is not None else 0.05)
+                limit = min(
+                    self.settings.max_horizon_steps,
+                    max(2 * self.mission.horizon_steps, 2 * b, b + 10),
+                )
+                lo = tol.lo if tol is not None else 0.05
                 k = earliest_step(pos, self.x0, p, a, limit, lo)
                 bound = self.mission.vehicle.is_double
                 if k is None:
@@ -262,16 +314,19 @@ class _Run:
         if out.verdict == "infeasible":
             r.conclusive = speaks
             sentence = f"Its un-split parent {text} is infeasible too" + (
-                ", so the original spec is infeasible." if speaks else " (itself below another conservative split)."
+                ", so the original spec is infeasible."
+                if speaks
+                else " (itself below another conservative split)."
             )
         elif out.verdict == "feasible":
             r.conclusive = False
-            sentence = f"Its un-split parent {text} is feasible: the infeasibility comes from the level-{sub.rules} split, not from the spec."
             sentence = f"Its un-split parent {text} is feasible: only the conservative split made {sub.id} infeasible."
         else:
             r.conclusive = False
             sentence = f"Its un-split parent {text} is marginal (undecided on this grid)."
-        r.reasons.append(Reason(kind="conservative_split", parent_verdict=out.verdict, message=sentence))
+        r.reasons.append(
+            Reason(kind="conservative_split", parent_verdict=out.verdict, message=sentence)
+        )
         r.sentence += " " + sentence
         return ParentCheck(
             id=sub.id, parent_text=text, verdict=out.verdict, value_at_start=_round(out.value),
@@ -280,14 +335,20 @@ class _Run:
 
     # ------------------------------------------------------------------ pictures
     def pictures(
-        self, dec: Decomposition, results: list[SubformulaResult], outcomes: dict[str, Outcome], which: Pictures
+        self,
+        dec: Decomposition,
+        results: list[SubformulaResult],
+        outcomes: dict[str, Outcome],
+        which: Pictures,
     ) -> list[str]:
         if which == "none":
             return []
         paths = []
         for sub, r in zip(dec.subformulas, results, strict=True):
-            wanted = which == "all" or (which == "infeasible" and r.verdict == "infeasible") or (
-                not isinstance(which, str) and sub.id in which
+            wanted = (
+                which == "all"
+                or (which == "infeasible" and r.verdict == "infeasible")
+                or (not isinstance(which, str) and sub.id in which)
             )
             if not wanted:
                 continue
@@ -300,7 +361,9 @@ class _Run:
                     continue
                 if out.values is None or out.ctx is None:
                     continue
-            blocked = [n for reason in r.reasons if reason.kind == "blocked_by" for n in reason.regions]
+            blocked = [
+                n for reason in r.reasons if reason.kind == "blocked_by" for n in reason.regions
+            ]
             target = None
             tgt = reach_target(nnf(sub.formula)) if _nnf_ok(sub.formula) else None
             if tgt is not None:
@@ -394,14 +457,19 @@ def _sentence(sub: Subformula, out: Outcome) -> str:
         return f"{head} is infeasible: {tname} lies outside the workspace."
     if "start_violates" in kinds:
         where = kinds["start_violates"].regions
-        return f"{head} is infeasible: the start already violates it" + (f" (it lies in {', '.join(where)})." if where else ".")
+        return f"{head} is infeasible: the start already violates it" + (
+            f" (it lies in {', '.join(where)})." if where else "."
+        )
     parts = []
     if "blocked_by" in kinds:
         parts.append(f"{' and '.join(kinds['blocked_by'].regions)} block every way to {tname}")
     if "deadline" in kinds:
         d = kinds["deadline"]
         if d.earliest_step is not None:
-            parts.append(f"{tname} cannot be reached before step {'≥' if d.lower_bound else ''}{d.earliest_step}")
+            parts.append(
+                f"{tname} cannot be reached before step {d.earliest_step}"
+                + (" (a lower bound from the 2-D abstraction)" if d.lower_bound else "")
+            )
         elif "blocked_by" not in kinds:
             parts.append(f"{tname} cannot be reached within {d.never_within_steps} steps")
     if not parts:
@@ -417,7 +485,10 @@ def _assemble(
     inconclusive = [r.id for r in results if r.verdict == "infeasible" and not r.conclusive]
     marginal = [r.id for r in results if r.verdict == "marginal"]
     parent_of = {p.id: p for p in parents}
-    undecided = [i for i in inconclusive if parent_of.get(i) is None or parent_of[i].verdict != "feasible"]
+    undecided = [
+        i for i in inconclusive if parent_of.get(i) is None or parent_of[i].verdict != "feasible"
+    ]
+    verdict: OverallVerdict
     if infeasible:
         verdict = "infeasible"
     elif marginal or undecided:
@@ -434,7 +505,9 @@ def _assemble(
     if verdict == "infeasible":
         summary = "Infeasible: " + " ".join(r.sentence for r in results if r.id in infeasible)
     elif verdict == "marginal":
-        summary = "Undecided: " + " ".join(r.sentence for r in results if r.id in marginal + undecided)
+        summary = "Undecided: " + " ".join(
+            r.sentence for r in results if r.id in marginal + undecided
+        )
     else:
         summary = (f"Every one of the {len(results)} pieces is feasible on its own; this is necessary, not "
                    "sufficient: a joint plan is the witness that makes the spec feasible.")  # fmt: skip

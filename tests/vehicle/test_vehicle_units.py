@@ -56,6 +56,7 @@ def test_watchdog_escalates_hold_then_land_and_guards_the_fence() -> None:
     )
 
 
+@pytest.mark.slow
 def test_corridor_planned_and_flown_on_sim(settings: Settings, store: Store) -> None:
     planning = pytest.importorskip("stl_preflight.tools.planning")
     from stl_preflight.mission.loader import load_mission

@@ -1,0 +1,87 @@
+"""stlpy's benchmark scenarios as our missions; stlpy (+ Gurobi where licensed) as oracle."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from stl_preflight.config import Settings
+from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.plan import scenarios
+from stl_preflight.plan.problem import build_problem
+from stl_preflight.plan.solve import solve_model
+from stl_preflight.store import Store
+from stl_preflight.tools.planning import plan_mission
+
+stlpy = pytest.importorskip("stlpy")
+from stl_preflight.plan.stlpy_bridge import stlpy_micp, stlpy_robustness  # noqa: E402
+
+BENCH = {
+    "reach-avoid": "ReachAvoid",
+    "either-or": "EitherOr",
+    "narrow-passage": "NarrowPassage",
+    "multitarget": "RandomMultitarget",
+    "door-puzzle": "DoorPuzzle",
+    "stepping-stones": "SteppingStones",
+}
+
+
+def _stlpy_spec(sc: scenarios.Scenario):
+    import stlpy.benchmarks as bm
+
+    args = {k: v for k, v in sc.stlpy_args.items() if k != "start"}
+    return getattr(bm, BENCH[sc.name])(**args).GetSpecification()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("sc", scenarios.all_scenarios(), ids=lambda s: s.name)
+def test_scenario_plan_accepted_by_both_monitors(sc: scenarios.Scenario, settings: Settings, store: Store) -> None:
+    result = plan_mission(sc.spec, sc.mission, level=1, objective="max_robustness", solver="highs",
+                          settings=settings, store=store, time_limit_s=60, pictures=False)
+    assert result.status == "planned" and result.plan_id
+    assert result.robustness is not None and result.robustness >= settings.min_robustness_margin - 1e-6
+    wps = result.waypoints
+    y6 = np.array([[getattr(w, k) or 0.0 for w in wps] for k in ("x", "y", "vx", "vy", "ax", "ay")])
+    # stlpy's own specification object of the scenario, evaluated on our trajectory
+    rho_stlpy = float(np.ravel(_stlpy_spec(sc).robustness(y6, 0))[0])
+    assert rho_stlpy >= 0.0
+    parsed = parse_for_mission(sc.spec, sc.mission)
+    sig = {k: y6[i] for i, k in enumerate(("x", "y", "vx", "vy"))}
+    assert stlpy_robustness(parsed.formula, sig, horizon_steps=sc.horizon) >= 0.0
+
+
+def _gurobi_or_skip():
+    gp = pytest.importorskip("gurobipy")
+    return gp
+
+
+@pytest.mark.parametrize("make", [scenarios.reach_avoid, scenarios.multitarget], ids=["reach-avoid", "multitarget"])
+def test_same_optimum_as_stlpy_gurobi(make, settings: Settings) -> None:
+    gp = _gurobi_or_skip()
+    sc = make()
+    parsed = parse_for_mission(sc.spec, sc.mission)
+    prob = build_problem([("s", parsed.formula)], sc.mission, objective="max_robustness", margin=0.05)
+    ours = solve_model(prob.model, solver="highs", time_limit_s=60, mip_gap=1e-6)
+    x0 = prob.states(prob.model.col_lo)[0]
+    solver = stlpy_micp(parsed.formula, prob, x0, horizon_steps=sc.horizon)
+    try:
+        solver.model.optimize()
+    except gp.GurobiError as exc:
+        pytest.skip(f"gurobi licence refuses the model: {exc}")
+    assert solver.model.Status == gp.GRB.OPTIMAL and ours.outcome.status == "optimal"
+    assert -ours.outcome.objective == pytest.approx(float(solver.rho.X[0]), abs=1e-5)
+
+
+def test_same_infeasibility_as_stlpy_gurobi() -> None:
+    gp = _gurobi_or_skip()
+    sc = scenarios.reach_avoid(t=8)  # the goal is ~9 m away: too far for 8 s
+    parsed = parse_for_mission(sc.spec, sc.mission)
+    prob = build_problem([("s", parsed.formula)], sc.mission, objective="max_robustness", margin=0.05)
+    ours = solve_model(prob.model, solver="highs", time_limit_s=60)
+    solver = stlpy_micp(parsed.formula, prob, prob.states(prob.model.col_lo)[0], horizon_steps=sc.horizon)
+    try:
+        solver.model.optimize()
+    except gp.GurobiError as exc:
+        pytest.skip(f"gurobi licence refuses the model: {exc}")
+    assert ours.outcome.status == "infeasible"
+    assert solver.model.Status in (gp.GRB.INFEASIBLE, gp.GRB.INF_OR_UNBD)

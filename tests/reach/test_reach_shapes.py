@@ -1,0 +1,91 @@
+"""Each shape against an analytic answer on a small single-integrator grid.
+
+Field 10 x 10 m, speed 1 m/s per axis, start (2, 5); the goal box [6,7]x[4,6] is 4 m
+away in the L-infinity metric of the box-bounded single integrator, so
+``F[0,T] goal`` is feasible iff ``4 <= T`` (marginal close to equality).
+"""
+
+from __future__ import annotations
+
+import pytest
+from conftest import open_field
+
+from stl_preflight.config import Settings
+from stl_preflight.mission.model import Region
+from stl_preflight.tools.feasibility import check_feasibility
+
+
+def verdict_of(formula: str, settings: Settings, **kw: object) -> tuple[str, str]:
+    report = check_feasibility({"stl_formula": formula}, kw.pop("mission", open_field()), level=0,
+                               settings=settings, pictures="none", **kw)  # type: ignore[arg-type]  # fmt: skip
+    (piece,) = report.subformulas
+    return piece.verdict, piece.method
+
+
+@pytest.mark.parametrize(
+    ("deadline", "expected"), [(2, "infeasible"), (8, "feasible"), (4, "marginal")]
+)
+def test_reach_box_at_distance(settings: Settings, deadline: int, expected: str) -> None:
+    assert verdict_of(f"F[0,{deadline}] goal", settings) == (expected, "2d-grid")
+
+
+def test_reach_window_start_is_honoured(settings: Settings) -> None:
+    # F[10,12] goal: plenty of time; the vehicle waits in the goal (single integrator)
+    assert verdict_of("F[10,12] goal", settings)[0] == "feasible"
+    # a goal far away, window late enough
+    assert verdict_of("F[9,10] (x >= 9.5 & y >= 9.5)", settings)[0] == "feasible"
+
+
+def test_invariance(settings: Settings) -> None:
+    # staying in a box that contains the start: witness, no grid
+    assert verdict_of("G[0,20] (x <= 5)", settings) == ("feasible", "witness")
+    # start already outside: infeasible at step 0
+    assert verdict_of("G[0,20] (x >= 5)", settings) == ("infeasible", "state")
+    # G[a,b] later: must get into x >= 5 by step 6 (3 m away): feasible; by step 1: not
+    assert verdict_of("G[6,20] (x >= 5)", settings)[0] == "feasible"
+    assert verdict_of("G[1,20] (x >= 5.5)", settings)[0] == "infeasible"
+
+
+def test_until_reach_avoid(settings: Settings) -> None:
+    # stay in the lane y in [4, 6] until the goal: a straight run of 4 m
+    assert verdict_of("(y >= 4 & y <= 6) U[0,8] goal", settings)[0] == "feasible"
+    # the lane is too narrow in time
+    assert verdict_of("(y >= 4 & y <= 6) U[0,2] goal", settings)[0] == "infeasible"
+    # a lane that does not lead to the goal: y in [8, 10] and the goal lies at y <= 6
+    assert verdict_of("(y >= 3) U[0,8] (x >= 9 & y <= 1)", settings)[0] == "infeasible"
+
+
+def test_nested_reach_and_stay(settings: Settings) -> None:
+    # reach the goal and stay in it for 5 steps: 4 m away, window [0, 8]
+    assert verdict_of("F[0,8] G[0,5] goal", settings)[0] == "feasible"
+    # ... within 2 steps: impossible
+    assert verdict_of("F[0,2] G[0,5] goal", settings)[0] == "infeasible"
+
+
+def test_boolean_of_tubes(settings: Settings) -> None:
+    # either goal: one is 4 m away (feasible), the other far
+    assert verdict_of("F[0,6] goal | F[0,6] (x >= 9.5 & y >= 9.5)", settings)[0] == "feasible"
+    assert verdict_of("F[0,2] goal | F[0,2] (x >= 9.5 & y >= 9.5)", settings)[0] == "infeasible"
+
+
+def test_obstacle_wall_blocks_and_is_named(settings: Settings) -> None:
+    wall = Region(name="wall", box=(3, 5, 0, 10), role="obstacle")  # 2 m thick
+    mission = open_field(regions=(wall,))
+    report = check_feasibility(
+        {"stl_formula": "F[0,20] goal"}, mission, level=0, settings=settings, pictures="none"
+    )
+    assert report.verdict == "infeasible"
+    piece = report.subformulas[0]
+    assert piece.conclusive
+    blocked = [r for r in piece.reasons if r.kind == "blocked_by"]
+    assert blocked and blocked[0].regions == ["wall"]
+    assert "wall" in piece.sentence
+
+
+def test_deadline_reason(settings: Settings) -> None:
+    report = check_feasibility(
+        {"stl_formula": "F[0,2] goal"}, open_field(), level=0, settings=settings, pictures="none"
+    )
+    (piece,) = report.subformulas
+    (deadline,) = [r for r in piece.reasons if r.kind == "deadline"]
+    assert deadline.earliest_step is not None and 3 <= deadline.earliest_step <= 5
