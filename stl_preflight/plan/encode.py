@@ -29,6 +29,7 @@ Required nodes are encoded once per time (re-requests are skipped).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -70,7 +71,7 @@ class Encoder:
         return int(self.x_index.shape[0]) - 1
 
     # ------------------------------------------------------------------ helpers
-    def _arr(self, store: dict[int, NDArray], uid: int, fill: object, dtype: type) -> NDArray:  # type: ignore[type-arg]
+    def _arr(self, store: dict[int, Any], uid: int, fill: object, dtype: type) -> Any:
         arr = store.get(uid)
         if arr is None:
             arr = np.full(self.horizon + 1, fill, dtype=dtype)
@@ -95,7 +96,15 @@ class Encoder:
                 isb[upgrade] = True
         return arr[ts]
 
-    def _rows(self, row: IntArray, col: IntArray, val: Array, count: int, lo: Array | float, hi: Array | float) -> None:
+    def _rows(
+        self,
+        row: IntArray,
+        col: IntArray,
+        val: Array,
+        count: int,
+        lo: Array | float,
+        hi: Array | float,
+    ) -> None:
         self.builder.add_rows(count, row, col, val, lo, hi)
 
     def mark_done(self, node: Node, ts: IntArray) -> None:
@@ -273,7 +282,11 @@ class Encoder:
         for blk in self._preds:
             idx = np.array([i for i, _ in blk.node.coeffs], dtype=np.int64)
             a = np.array([c for _, c in blk.node.coeffs], dtype=float)
-            cols = self.x_index[blk.ts][:, idx] if idx.size else np.zeros((blk.ts.size, 0), dtype=np.int64)
+            cols = (
+                self.x_index[blk.ts][:, idx]
+                if idx.size
+                else np.zeros((blk.ts.size, 0), dtype=np.int64)
+            )
             vals = np.broadcast_to(a, cols.shape)
             mn, mx = row_range(cols, vals, col_lo, col_hi)
             if blk.node.robust:
@@ -297,7 +310,9 @@ class Encoder:
             if dead.any():
                 self.builder.set_upper(blk.lits[dead], 0.0)
             if (req & never).any():
-                self.infeasible.append(f"a required predicate can never hold within the bounds (b={b:g})")
+                self.infeasible.append(
+                    f"a required predicate can never hold within the bounds (b={b:g})"
+                )
             self.rows_dropped += int(req.sum() - keep_req.sum() + (~req).sum() - keep_cond.sum())
             keep = keep_req | keep_cond
             rows = int(keep.sum())

@@ -50,8 +50,12 @@ class JointResult(BaseModel):
 
     status: JointStatus
     plan_id: str | None = Field(None, description="the witness plan (feasible only)")
-    conflict_ids: list[str] = Field(default_factory=list, description="minimal conflicting subformula IDs")
-    minimal: bool = Field(False, description="conflict_ids proven irreducible (every re-solve finished)")
+    conflict_ids: list[str] = Field(
+        default_factory=list, description="minimal conflicting subformula IDs"
+    )
+    minimal: bool = Field(
+        False, description="conflict_ids proven irreducible (every re-solve finished)"
+    )
     message: str
     robustness: float | None = None
     time_s: float = 0.0
@@ -96,19 +100,30 @@ def joint_feasibility(
         nonlocal solves
         cols = np.array([problem.switch_cols[i] for i in ids], dtype=np.int64)
         vals = np.array([1.0 if i in on else 0.0 for i in ids])
-        model = problem.model.with_col_bounds(cols, vals, vals).with_cost(np.zeros(problem.model.num_cols))
-        rep = solve_model(model, solver="highs", time_limit_s=max(limit, 0.05), threads=settings.solver_threads)
+        model = problem.model.with_col_bounds(cols, vals, vals).with_cost(
+            np.zeros(problem.model.num_cols)
+        )
+        rep = solve_model(
+            model, solver="highs", time_limit_s=max(limit, 0.05), threads=settings.solver_threads
+        )
         solves += 1
         last[:] = [rep]
         return rep.outcome.status, rep.outcome.x
 
     def done(status: JointStatus, message: str, **kw: Any) -> JointResult:
         return JointResult(
-            status=status, message=message, time_s=round(time.perf_counter() - t0, 4), solves=solves, notes=notes, **kw
+            status=status,
+            message=message,
+            time_s=round(time.perf_counter() - t0, 4),
+            solves=solves,
+            notes=notes,
+            **kw,
         )
 
     # 1. a witness with the planning margin
-    prob = build_problem(pieces, m, time_unit=tu, objective="min_effort", margin=margin, steps=steps, switchable=True)
+    prob = build_problem(
+        pieces, m, time_unit=tu, objective="min_effort", margin=margin, steps=steps, switchable=True
+    )
     status, x = feasible(prob, set(ids), left())
     if x is not None:
         rho, map_rho = verify(prob, x, decomposition.original, m, tu)
@@ -116,7 +131,14 @@ def joint_feasibility(
         if ok:
             store = store or Store(settings.db_path)
             attempt = Attempt(prob, last[0], 0.0, x, rho, map_rho, True)
-            record = plan_record(_raw(spec, parsed), m, attempt, level=decomposition.level, objective="feasibility", steps=steps)
+            record = plan_record(
+                _raw(spec, parsed),
+                m,
+                attempt,
+                level=decomposition.level,
+                objective="feasibility",
+                steps=steps,
+            )
             plan_id = store.put("plan", record)
             return done(
                 "feasible",
@@ -125,9 +147,15 @@ def joint_feasibility(
                 plan_id=plan_id,
                 robustness=rho,
             )
-        return done("unknown", f"a joint plan was found but the monitor rejected it on the original spec (robustness {rho:.3g})")
+        return done(
+            "unknown",
+            f"a joint plan was found but the monitor rejected it on the original spec (robustness {rho:.3g})",
+        )
     if status != "infeasible":
-        return done("unknown", f"the joint check did not finish in {time_limit_s:g} s ({status}); the pieces may still conflict")
+        return done(
+            "unknown",
+            f"the joint check did not finish in {time_limit_s:g} s ({status}); the pieces may still conflict",
+        )
     if prob.approximated:
         return done(
             "unknown",
@@ -136,7 +164,9 @@ def joint_feasibility(
         )
 
     # 2. prove it without the margin
-    prob0 = build_problem(pieces, m, time_unit=tu, objective="min_effort", margin=0.0, steps=steps, switchable=True)
+    prob0 = build_problem(
+        pieces, m, time_unit=tu, objective="min_effort", margin=0.0, steps=steps, switchable=True
+    )
     status, x = feasible(prob0, set(ids), left())
     if x is not None:
         return done(
@@ -145,7 +175,10 @@ def joint_feasibility(
             "robustness >= 0 exists); too tight to fly safely",
         )
     if status != "infeasible":
-        return done("unknown", f"the margin-free joint check did not finish in {time_limit_s:g} s ({status})")
+        return done(
+            "unknown",
+            f"the margin-free joint check did not finish in {time_limit_s:g} s ({status})",
+        )
 
     # 3. deletion filter
     keep = list(ids)
@@ -157,7 +190,9 @@ def joint_feasibility(
         budget = left() / max(len(keep), 1)
         if budget <= 0.05:
             minimal = False
-            notes.append("time ran out in the deletion filter: the conflicting set may not be minimal")
+            notes.append(
+                "time ran out in the deletion filter: the conflicting set may not be minimal"
+            )
             break
         status, x = feasible(prob0, trial, budget)
         if status == "infeasible":
@@ -173,4 +208,3 @@ def joint_feasibility(
         conflict_ids=keep,
         minimal=minimal,
     )
-

@@ -83,13 +83,23 @@ class MilpModel:
         return float(max((float(v.max()) if v.size else 0.0) for v in viol))
 
 
+def _cat_i(xs: list[IntArray]) -> IntArray:
+    return np.concatenate(xs) if xs else np.zeros(0, dtype=np.int64)
+
+
+def _cat_f(xs: list[Array]) -> Array:
+    return np.concatenate(xs) if xs else np.zeros(0)
+
+
 def _replace(m: MilpModel, **changes: object) -> MilpModel:
     import dataclasses
 
     return dataclasses.replace(m, **changes)  # type: ignore[arg-type]
 
 
-def _compress(major: IntArray, minor: IntArray, val: Array, n_major: int) -> tuple[IntArray, IntArray, Array]:
+def _compress(
+    major: IntArray, minor: IntArray, val: Array, n_major: int
+) -> tuple[IntArray, IntArray, Array]:
     order = np.lexsort((minor, major))
     major_s, minor_s, val_s = major[order], minor[order], val[order]
     if major_s.size:
@@ -126,7 +136,9 @@ class ModelBuilder:
     _fix_hi: list[Array] = field(default_factory=list)
     _binary_cols: list[IntArray] = field(default_factory=list)
 
-    def add_cols(self, count: int, lo: float | Array, hi: float | Array, binary: bool = False) -> IntArray:
+    def add_cols(
+        self, count: int, lo: float | Array, hi: float | Array, binary: bool = False
+    ) -> IntArray:
         """Append ``count`` columns; returns their indices."""
         ids = np.arange(self.num_cols, self.num_cols + count, dtype=np.int64)
         self._col_lo.append(np.broadcast_to(np.asarray(lo, dtype=float), (count,)).copy())
@@ -135,7 +147,15 @@ class ModelBuilder:
         self.num_cols += count
         return ids
 
-    def add_rows(self, count: int, local_row: IntArray, col: IntArray, val: Array, lo: float | Array, hi: float | Array) -> IntArray:
+    def add_rows(
+        self,
+        count: int,
+        local_row: IntArray,
+        col: IntArray,
+        val: Array,
+        lo: float | Array,
+        hi: float | Array,
+    ) -> IntArray:
         """Append ``count`` rows given their entries with row indices ``0..count-1``."""
         first = self.num_rows
         self._a_row.append(np.asarray(local_row, dtype=np.int64) + first)
@@ -168,19 +188,17 @@ class ModelBuilder:
             integrality[cols] = 1
         for cols, hi in zip(self._fix_cols, self._fix_hi, strict=True):
             np.minimum.at(col_hi, cols, hi)
-        cat_i = (lambda xs: np.concatenate(xs) if xs else np.zeros(0, dtype=np.int64))
-        cat_f = (lambda xs: np.concatenate(xs) if xs else np.zeros(0))
-        a_val = cat_f(self._a_val)
-        a_row = cat_i(self._a_row)
-        a_col = cat_i(self._a_col)
+        a_val = _cat_f(self._a_val)
+        a_row = _cat_i(self._a_row)
+        a_col = _cat_i(self._a_col)
         nz = a_val != 0.0
         return MilpModel(
             col_lo=col_lo,
             col_hi=col_hi,
             cost=np.zeros(self.num_cols) if cost is None else np.asarray(cost, dtype=float),
             integrality=integrality,
-            row_lo=cat_f(self._row_lo),
-            row_hi=cat_f(self._row_hi),
+            row_lo=_cat_f(self._row_lo),
+            row_hi=_cat_f(self._row_hi),
             a_row=a_row[nz],
             a_col=a_col[nz],
             a_val=a_val[nz],

@@ -24,6 +24,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from stl_preflight.errors import SpecError
 from stl_preflight.plan.nonlinear import Approximation, approximate
 from stl_preflight.stl.ast import (
@@ -220,7 +222,9 @@ class NNFBuilder:
             if neg:  # |lhs − rhs| > 0: lhs − rhs > 0 or lhs − rhs < 0 (robust: |g|)
                 return self.disj([self.lin(minus, const), self.lin(coeffs, -const)])
             # lhs − rhs <= 0 and >= 0, no margin (robustness −|g| is never positive)
-            return self.conj([self.lin(coeffs, -const, robust=False), self.lin(minus, const, robust=False)])
+            return self.conj(
+                [self.lin(coeffs, -const, robust=False), self.lin(minus, const, robust=False)]
+            )
         le_form = p.op in ("<=", "<")
         if le_form != neg:  # lhs − rhs <= 0  ⇔  Σc·x <= −const
             return self.lin(coeffs, -const)
@@ -250,3 +254,52 @@ class NNFBuilder:
             return self.true()
         return self.conj(halfplanes) if approx.kind == "inside" else self.disj(halfplanes)
 
+
+def robustness_bound(
+    node: Node,
+    lo: Sequence[float] | np.ndarray,
+    hi: Sequence[float] | np.ndarray,
+    memo: dict[int, float] | None = None,
+) -> float:
+    """An upper bound on the robustness of ``node`` for any state in the box ``[lo, hi]``.
+
+    ``lin``: ``b − min_box(a·x)`` (``+inf`` for rows without margin); ``and``/``G``: min
+    of the children; ``or``/``F``: max; ``U``: ``min(left, right)``; ``R``:
+    ``max(left, right)``; in an ``and``, two rows with opposite normals (``a·x <= b1``,
+    ``−a·x <= b2``: a slab, e.g. a box's sides) give ``r <= (b1 + b2) / 2``. A plan's robustness variable can never exceed the bound of the
+    conjunction it must satisfy, so this caps ``r`` (and tightens every big-M).
+    """
+    memo = {} if memo is None else memo
+    hit = memo.get(node.uid)
+    if hit is not None:
+        return hit
+    k = node.kind
+    if k == "lin":
+        if not node.robust:
+            out = float("inf")
+        else:
+            mn = sum(c * (lo[i] if c >= 0 else hi[i]) for i, c in node.coeffs)
+            out = node.b - mn
+    elif k == "true":
+        out = float("inf")
+    elif k == "false":
+        out = float("-inf")
+    else:
+        vals = [robustness_bound(a, lo, hi, memo) for a in node.args]
+        out = min(vals) if k in ("and", "G", "U") else max(vals)  # or, F, R: max
+        if k == "and":
+            out = min(out, _opposite_pairs(node))
+    memo[node.uid] = out
+    return out
+
+
+def _opposite_pairs(node: Node) -> float:
+    rows = [(dict(c.coeffs), c.b) for c in node.args if c.kind == "lin" and c.robust and c.coeffs]
+    out = float("inf")
+    for i in range(len(rows)):
+        ai, bi = rows[i]
+        for j in range(i + 1, len(rows)):
+            aj, bj = rows[j]
+            if ai.keys() == aj.keys() and all(abs(ai[k] + aj[k]) <= 1e-12 for k in ai):
+                out = min(out, 0.5 * (bi + bj))
+    return out

@@ -109,7 +109,9 @@ def _text(p: Predicate) -> str:
         return repr(p)
 
 
-def approximate(p: Predicate, neg: bool, state_names: Sequence[str], margin: float) -> Approximation:
+def approximate(
+    p: Predicate, neg: bool, state_names: Sequence[str], margin: float
+) -> Approximation:
     """The inner approximation of ``p`` (or of ``¬p`` when ``neg``) with margin ``margin``."""
     g = poly(BinOp("-", p.lhs, p.rhs))
     if g is None:
@@ -145,17 +147,21 @@ def approximate(p: Predicate, neg: bool, state_names: Sequence[str], margin: flo
             lin[pos[m[0]]] += c
     lam, vecs = np.linalg.eigh(q) if d else (np.zeros(0), np.zeros((0, 0)))
     if d == 0 or np.all(np.abs(lam) < 1e-12):
-        raise _refuse(p, "it is linear after expansion with a zero quadratic part; write it linearly")
+        raise _refuse(
+            p, "it is linear after expansion with a zero quadratic part; write it linearly"
+        )
     if np.all(lam > 1e-12):
         inside = True
     elif np.all(lam < -1e-12):
         inside = False
         q, lin, k = -q, -lin, -k  # h <= -m  ⇔  −h >= m
     else:
-        raise _refuse(p, "its quadratic form is indefinite or degenerate (not an ellipse or its outside)")
+        raise _refuse(
+            p, "its quadratic form is indefinite or degenerate (not an ellipse or its outside)"
+        )
     lam, vecs = np.linalg.eigh(q)
-    c = -0.5 * np.linalg.solve(q, lin)
-    base = float(c @ q @ c - k)  # q-form of (v − c) compared against this
+    centre = -0.5 * np.linalg.solve(q, lin)
+    base = float(centre @ q @ centre - k)  # q-form of (v − c) compared against this
     # inside: (v−c)ᵀQ(v−c) <= base − m ; outside: (v−c)ᵀQ(v−c) >= base + m
     r2 = base - margin if inside else base + margin
     idx = [state_names.index(v) for v in names]
@@ -179,9 +185,11 @@ def approximate(p: Predicate, neg: bool, state_names: Sequence[str], margin: flo
     for n in directions:
         a = n @ t  # n·u = a·(v − c)
         if inside:  # a·v <= apothem + a·c
-            planes.append((tuple(zip(idx, a.tolist(), strict=True)), float(apothem + a @ c)))
+            planes.append((tuple(zip(idx, a.tolist(), strict=True)), float(apothem + a @ centre)))
         else:  # a·v >= apothem + a·c  ⇔  −a·v <= −(apothem + a·c)
-            planes.append((tuple(zip(idx, (-a).tolist(), strict=True)), float(-(apothem + a @ c))))
+            planes.append(
+                (tuple(zip(idx, (-a).tolist(), strict=True)), float(-(apothem + a @ centre)))
+            )
     if exact:
         note = f"{text}: encoded exactly as an interval (margin {margin})"
     else:

@@ -53,7 +53,12 @@ class Attempt:
 def planning_steps(formulas: Sequence[Formula], mission: Mission, time_unit: TimeUnit) -> int:
     """Mission steps to plan: the horizon, or longer if a formula needs more signal."""
     need = [
-        formula_horizon(f, time_unit=time_unit, time_step_s=mission.time_step_s, horizon_steps=mission.horizon_steps)
+        formula_horizon(
+            f,
+            time_unit=time_unit,
+            time_step_s=mission.time_step_s,
+            horizon_steps=mission.horizon_steps,
+        )
         for f in formulas
     ]
     return max([mission.horizon_steps, *need])
@@ -65,7 +70,11 @@ def verify(
     """``(robustness of check at 0, min robustness of "not in obstacle" at active steps)``."""
     sig = problem.signals(x)
     rho = robustness_at(
-        check, sig, time_unit=time_unit, time_step_s=mission.time_step_s, horizon_steps=mission.horizon_steps
+        check,
+        sig,
+        time_unit=time_unit,
+        time_step_s=mission.time_step_s,
+        horizon_steps=mission.horizon_steps,
     )
     from stl_preflight.mission.geometry import region_formula
 
@@ -109,7 +118,13 @@ def plan_pieces(
     if steps is None:
         steps = planning_steps([check, *(f for _, f in pieces)], mission, time_unit)
     problem = build_problem(
-        pieces, mission, time_unit=time_unit, objective=objective, margin=margin, steps=steps, substeps=substeps
+        pieces,
+        mission,
+        time_unit=time_unit,
+        objective=objective,
+        margin=margin,
+        steps=steps,
+        substeps=substeps,
     )
     build_s = time.perf_counter() - t0
     report = solve_model(
@@ -120,6 +135,7 @@ def plan_pieces(
         threads=threads,
         progress=progress,
         two_phase=two_phase,
+        maximize_col=problem.r_col if objective == "max_robustness" else None,
     )
     x = report.outcome.x
     rho: float | None = None
@@ -161,7 +177,12 @@ def solver_stats(attempt: Attempt) -> dict[str, Any]:
         "build_s": round(attempt.build_s, 4),
         "solve_s": round(rep.time_s, 4),
         "phases": [
-            {"status": p.status, "time_s": round(p.time_s, 4), "nodes": p.nodes, "objective": p.objective}
+            {
+                "status": p.status,
+                "time_s": round(p.time_s, 4),
+                "nodes": p.nodes,
+                "objective": p.objective,
+            }
             for p in rep.phases
         ],
         "nodes": rep.nodes,

@@ -42,7 +42,7 @@ from stl_preflight.mission.model import Mission
 from stl_preflight.plan.dynamics import LinearModel, discretise
 from stl_preflight.plan.encode import Encoder
 from stl_preflight.plan.model import INF, MilpModel, ModelBuilder
-from stl_preflight.plan.nnf import NNFBuilder, Node
+from stl_preflight.plan.nnf import NNFBuilder, Node, robustness_bound
 from stl_preflight.stl.ast import Formula, TimeUnit
 
 Objective = Literal["min_effort", "max_robustness", "earliest"]
@@ -136,7 +136,9 @@ def build_problem(
             code="bad_objective",
         )
     if substeps < 1:
-        raise SpecError(f"substeps must be >= 1, got {substeps}", where="substeps", fix="use substeps=1 or more")
+        raise SpecError(
+            f"substeps must be >= 1, got {substeps}", where="substeps", fix="use substeps=1 or more"
+        )
     k_steps = int(steps if steps is not None else mission.horizon_steps)
     n_fine = k_steps * substeps
     ws = {"x": mission.workspace.x, "y": mission.workspace.y}
@@ -152,13 +154,19 @@ def build_problem(
     hi = np.tile(dyn.state_hi, n_fine + 1)
     start_d = mission.start.as_dict(dyn.state_names)
     start = np.array([start_d[s] for s in dyn.state_names], dtype=float)
-    outside = [s for i, s in enumerate(dyn.state_names) if not dyn.state_lo[i] <= start[i] <= dyn.state_hi[i]]
+    outside = [
+        s
+        for i, s in enumerate(dyn.state_names)
+        if not dyn.state_lo[i] <= start[i] <= dyn.state_hi[i]
+    ]
     if outside:
         asm.notes.append(f"the start state is outside the vehicle's bounds in {', '.join(outside)}")
     lo[:n] = start
     hi[:n] = start
     x_index = mb.add_cols((n_fine + 1) * n, lo, hi).reshape(n_fine + 1, n)
-    u_index = mb.add_cols(n_fine * m, np.tile(dyn.input_lo, n_fine), np.tile(dyn.input_hi, n_fine)).reshape(n_fine, m)
+    u_index = mb.add_cols(
+        n_fine * m, np.tile(dyn.input_lo, n_fine), np.tile(dyn.input_hi, n_fine)
+    ).reshape(n_fine, m)
     _dynamics_rows(mb, dyn, x_index, u_index)
 
     # ---- robustness variable
@@ -174,18 +182,24 @@ def build_problem(
         margin=margin,
     )
     enc = Encoder(mb, x_index)
+    roots: list[Node] = []
     if obstacles:
-        _obstacles(mission, nnf, enc, k_steps, substeps)
+        roots.extend(_obstacles(mission, nnf, enc, k_steps, substeps))
     switch_cols: dict[str, int] = {}
     for pid, formula in pieces:
         node = nnf.convert(formula)
+        roots.append(node)
         if switchable:
             col = int(mb.add_cols(1, 1.0, 1.0)[0])
             switch_cols[pid] = col
             enc.enc(node, np.array([0]), np.array([col]))
         else:
             enc.enc(node, np.array([0]), np.array([-1]))
-    r_hi = enc.finalize(r_col, margin, INF)
+    r_cap = INF
+    if objective == "max_robustness" and not switchable:
+        memo: dict[int, float] = {}
+        r_cap = min([robustness_bound(n, dyn.state_lo, dyn.state_hi, memo) for n in roots] + [INF])
+    r_hi = enc.finalize(r_col, margin, r_cap)
     if objective == "max_robustness":
         mb.set_upper(np.array([r_col]), r_hi)
 
@@ -212,9 +226,13 @@ def build_problem(
     for a in nnf.approximations:
         asm.notes.append(a.note)
     if nnf.has_equality:
-        asm.notes.append("the spec has an equality predicate: planned without margin (its robustness is never > 0)")
+        asm.notes.append(
+            "the spec has an equality predicate: planned without margin (its robustness is never > 0)"
+        )
     if objective == "max_robustness" and nnf.approximations:
-        asm.notes.append("nonlinear predicates keep the fixed margin; only linear ones take part in max_robustness")
+        asm.notes.append(
+            "nonlinear predicates keep the fixed margin; only linear ones take part in max_robustness"
+        )
     return PlanProblem(
         model=model,
         dynamics=dyn,
@@ -270,7 +288,14 @@ def _effort(mb: ModelBuilder, u: IntArray) -> IntArray:
     e = mb.add_cols(k, 0.0, INF)
     row = np.concatenate([np.arange(k), np.arange(k)])
     for sign in (1.0, -1.0):  # e − sign·u >= 0
-        mb.add_rows(k, row, np.concatenate([e, flat]), np.concatenate([np.ones(k), -sign * np.ones(k)]), 0.0, INF)
+        mb.add_rows(
+            k,
+            row,
+            np.concatenate([e, flat]),
+            np.concatenate([np.ones(k), -sign * np.ones(k)]),
+            0.0,
+            INF,
+        )
     return e.reshape(u.shape)
 
 
@@ -315,11 +340,14 @@ def _segment(nnf: NNFBuilder, node: Node) -> Node:
     return node
 
 
-def _obstacles(mission: Mission, nnf: NNFBuilder, enc: Encoder, k_steps: int, substeps: int) -> None:
+def _obstacles(
+    mission: Mission, nnf: NNFBuilder, enc: Encoder, k_steps: int, substeps: int
+) -> list[Node]:
     from stl_preflight.mission.geometry import region_formula
     from stl_preflight.stl.ast import Not
 
     n_fine = k_steps * substeps
+    roots: list[Node] = []
     for region in mission.obstacles():
         windows = mission.active_windows(region)
         if windows is None:
@@ -331,7 +359,10 @@ def _obstacles(mission: Mission, nnf: NNFBuilder, enc: Encoder, k_steps: int, su
                 if lo <= hi:
                     mission_active[lo : hi + 1] = True
             j = np.arange(n_fine + 1)
-            active = mission_active[j // substeps] | mission_active[np.minimum(-(-j // substeps), k_steps)]
+            active = (
+                mission_active[j // substeps]
+                | mission_active[np.minimum(-(-j // substeps), k_steps)]
+            )
         if not active.any():
             continue
         avoid = nnf.convert(Not(region_formula(region, mission.state_vars)))
@@ -339,3 +370,5 @@ def _obstacles(mission: Mission, nnf: NNFBuilder, enc: Encoder, k_steps: int, su
         ts = np.nonzero(active)[0].astype(np.int64)
         enc.enc(seg, ts, np.full(ts.size, -1, dtype=np.int64))
         enc.mark_done(avoid, ts)  # the spec's own "!obstacle" at these steps is implied
+        roots.append(avoid)
+    return roots

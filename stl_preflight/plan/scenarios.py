@@ -60,20 +60,56 @@ def _spec(formula: str) -> dict[str, Any]:
 
 def reach_avoid(t: int = 20, obstacle_role: str = "area") -> Scenario:
     goal, obs = (7.0, 8.0, 8.0, 9.0), (3.0, 5.0, 4.0, 6.0)
-    m = _mission("reach-avoid", [("goal", goal, "goal"), ("obs", obs, obstacle_role)], (1.0, 2.0), t)
-    return Scenario("reach-avoid", m, _spec(f"G[0,{t}](!obs) & F[0,{t}](goal)"), t, {"goal_bounds": goal, "obstacle_bounds": obs, "T": t})
+    m = _mission(
+        "reach-avoid", [("goal", goal, "goal"), ("obs", obs, obstacle_role)], (1.0, 2.0), t
+    )
+    return Scenario(
+        "reach-avoid",
+        m,
+        _spec(f"G[0,{t}](!obs) & F[0,{t}](goal)"),
+        t,
+        {"goal_bounds": goal, "obstacle_bounds": obs, "T": t},
+    )
 
 
 def either_or(t: int = 20, dwell: int = 5, obstacle_role: str = "area") -> Scenario:
-    goal, t1, t2, obs = (7.0, 8.0, 8.0, 9.0), (1.0, 2.0, 6.0, 7.0), (7.0, 8.0, 4.5, 5.5), (3.0, 5.0, 4.0, 6.0)
-    regions = [("goal", goal, "goal"), ("t1", t1, "goal"), ("t2", t2, "goal"), ("obs", obs, obstacle_role)]
+    goal, t1, t2, obs = (
+        (7.0, 8.0, 8.0, 9.0),
+        (1.0, 2.0, 6.0, 7.0),
+        (7.0, 8.0, 4.5, 5.5),
+        (3.0, 5.0, 4.0, 6.0),
+    )
+    regions = [
+        ("goal", goal, "goal"),
+        ("t1", t1, "goal"),
+        ("t2", t2, "goal"),
+        ("obs", obs, obstacle_role),
+    ]
     m = _mission("either-or", regions, (2.0, 2.0), t)
     f = f"F[0,{t - dwell}](G[0,{dwell}](t1) | G[0,{dwell}](t2)) & G[0,{t}](!obs) & F[0,{t}](goal)"
-    return Scenario("either-or", m, _spec(f), t, {"goal": goal, "target_one": t1, "target_two": t2, "obstacle": obs, "T": t, "T_dwell": dwell})
+    return Scenario(
+        "either-or",
+        m,
+        _spec(f),
+        t,
+        {
+            "goal": goal,
+            "target_one": t1,
+            "target_two": t2,
+            "obstacle": obs,
+            "T": t,
+            "T_dwell": dwell,
+        },
+    )
 
 
 def narrow_passage(t: int = 25, obstacle_role: str = "area") -> Scenario:
-    obstacles = [(2.0, 5.0, 4.0, 6.0), (5.5, 9.0, 3.8, 5.7), (4.6, 8.0, 0.5, 3.5), (2.2, 4.4, 6.4, 11.0)]
+    obstacles = [
+        (2.0, 5.0, 4.0, 6.0),
+        (5.5, 9.0, 3.8, 5.7),
+        (4.6, 8.0, 0.5, 3.5),
+        (2.2, 4.4, 6.4, 11.0),
+    ]
     goals = [(7.0, 8.0, 8.0, 9.0), (9.5, 10.5, 1.5, 2.5)]
     regions = [(f"o{i + 1}", b, obstacle_role) for i, b in enumerate(obstacles)]
     regions += [(f"g{i + 1}", b, "goal") for i, b in enumerate(goals)]
@@ -82,8 +118,14 @@ def narrow_passage(t: int = 25, obstacle_role: str = "area") -> Scenario:
     return Scenario("narrow-passage", m, _spec(f), t, {"T": t})
 
 
-def multitarget(t: int = 15, num_obstacles: int = 1, groups: int = 3, per_group: int = 2, seed: int = 0,
-                obstacle_role: str = "area") -> Scenario:
+def multitarget(
+    t: int = 15,
+    num_obstacles: int = 1,
+    groups: int = 3,
+    per_group: int = 2,
+    seed: int = 0,
+    obstacle_role: str = "area",
+) -> Scenario:
     rng = np.random.RandomState(seed)  # the legacy stream np.random.seed(seed) gives stlpy
     obstacles = []
     for _ in range(num_obstacles):
@@ -102,16 +144,34 @@ def multitarget(t: int = 15, num_obstacles: int = 1, groups: int = 3, per_group:
     m = _mission("multitarget", regions, (5.0, 2.0), t)
     avoid = " & ".join(f"!o{i + 1}" for i in range(num_obstacles))
     reach = " & ".join(
-        f"F[0,{t}](" + " | ".join(f"t{gi + 1}_{j + 1}" for j in range(per_group)) + ")" for gi in range(groups)
+        f"F[0,{t}](" + " | ".join(f"t{gi + 1}_{j + 1}" for j in range(per_group)) + ")"
+        for gi in range(groups)
     )
-    args = {"num_obstacles": num_obstacles, "num_groups": groups, "targets_per_group": per_group, "T": t, "seed": seed}
+    args = {
+        "num_obstacles": num_obstacles,
+        "num_groups": groups,
+        "targets_per_group": per_group,
+        "T": t,
+        "seed": seed,
+    }
     return Scenario("multitarget", m, _spec(f"G[0,{t}]({avoid}) & {reach}"), t, args)
 
 
 def door_puzzle(t: int = 35, pairs: int = 2, obstacle_role: str = "area") -> Scenario:
     goal = (14.1, 14.9, 4.1, 5.9)
-    obstacles = [(8, 15.01, -0.01, 4), (8, 15.01, 6, 10.01), (3.5, 5, -0.01, 2.5), (-0.01, 2.5, 4, 6), (3.5, 5, 7.5, 10.01)]
-    doors = [(12.8, 14, 3.99, 6.01), (11.5, 12.7, 3.99, 6.01), (10.2, 11.4, 3.99, 6.01), (8.9, 10.1, 3.99, 6.01)]
+    obstacles = [
+        (8, 15.01, -0.01, 4),
+        (8, 15.01, 6, 10.01),
+        (3.5, 5, -0.01, 2.5),
+        (-0.01, 2.5, 4, 6),
+        (3.5, 5, 7.5, 10.01),
+    ]
+    doors = [
+        (12.8, 14, 3.99, 6.01),
+        (11.5, 12.7, 3.99, 6.01),
+        (10.2, 11.4, 3.99, 6.01),
+        (8.9, 10.1, 3.99, 6.01),
+    ]
     keys = [(1, 2, 1, 2), (1, 2, 8, 9), (6, 7, 8, 9), (6, 7, 1, 2)]
     regions: list[tuple[str, Box, str]] = [("goal", goal, "goal")]
     regions += [(f"o{i + 1}", tuple(map(float, b)), obstacle_role) for i, b in enumerate(obstacles)]  # type: ignore[misc]
@@ -137,9 +197,22 @@ def stepping_stones(t: int = 15, stones: int = 10, seed: int = 1) -> Scenario:
     m = _mission("stepping-stones", regions, (sx, sy), t)
     on_any = " | ".join(f"s{i + 1}" for i in range(stones))
     f = f"G[0,{t}]({on_any}) & F[0,{t}](s{stones})"
-    return Scenario("stepping-stones", m, _spec(f), t, {"num_stones": stones, "T": t, "seed": seed, "start": (sx, sy)})
+    return Scenario(
+        "stepping-stones",
+        m,
+        _spec(f),
+        t,
+        {"num_stones": stones, "T": t, "seed": seed, "start": (sx, sy)},
+    )
 
 
 def all_scenarios() -> list[Scenario]:
     """The six scenarios at the sizes the tests and the benchmark use."""
-    return [reach_avoid(), either_or(), narrow_passage(), multitarget(), door_puzzle(), stepping_stones()]
+    return [
+        reach_avoid(),
+        either_or(),
+        narrow_passage(),
+        multitarget(),
+        door_puzzle(),
+        stepping_stones(),
+    ]

@@ -95,8 +95,15 @@ def solve_model(
     threads: int = 0,
     progress: ProgressFn | None = None,
     two_phase: bool = True,
+    warm_start: bool = False,
+    maximize_col: int | None = None,
 ) -> SolveReport:
-    """Solve ``model`` (see the module docstring); never raises for infeasible/timeout."""
+    """Solve ``model`` (see the module docstring); never raises for infeasible/timeout.
+
+    ``maximize_col``: the objective is "maximise this column" (the robustness variable);
+    phase 2 is then a bisection on its lower bound, one feasibility solve per step
+    (see :func:`_bisect`), instead of one optimisation.
+    """
     t0 = time.perf_counter()
     name, notes = choose_solver(solver, model)
     backend = _backend(name)
@@ -136,12 +143,32 @@ def solve_model(
         return SolveReport(p1, name, tuple(phases), tuple(notes))
     remaining = time_limit_s - (time.perf_counter() - t0)
     first_obj = float(model.cost @ p1.x + model.offset)
-    say(time.perf_counter() - t0, f"phase 1: feasible plan found (objective {first_obj:.6g}); improving")
+    say(
+        time.perf_counter() - t0,
+        f"phase 1: feasible plan found (objective {first_obj:.6g}); improving",
+    )
     if remaining <= 0.05:
         notes.append("no time left to improve the first feasible plan")
         best = _replace(p1, status="feasible", objective=first_obj, bound=None, gap=None)
         return SolveReport(best, name, tuple(phases), tuple(notes))
-    p2 = run(model, remaining, start=p1.x, on_incumbent=incumbent("phase 2"))
+    if maximize_col is not None:
+        return _bisect(
+            model,
+            maximize_col,
+            p1,
+            first_obj,
+            t0,
+            time_limit_s,
+            mip_gap,
+            run,
+            say,
+            name,
+            phases,
+            notes,
+        )
+    p2 = run(
+        model, remaining, start=p1.x if warm_start else None, on_incumbent=incumbent("phase 2")
+    )
     phases.append(p2)
     if p2.x is not None and (p2.objective is None or p2.objective <= first_obj + 1e-9):
         final = p2
@@ -153,6 +180,73 @@ def solve_model(
         final = _replace(p1, status="feasible", objective=first_obj, bound=p2.bound, gap=None)
     if final.status == "feasible" and p2.timed_out:
         notes.append("time limit reached: best plan found so far (optimality not proven)")
+    return SolveReport(final, name, tuple(phases), tuple(notes))
+
+
+def _bisect(
+    model: MilpModel,
+    col: int,
+    p1: SolveOutcome,
+    first_obj: float,
+    t0: float,
+    time_limit_s: float,
+    mip_gap: float,
+    run: Callable[..., SolveOutcome],
+    say: Callable[[float, str], None],
+    name: str,
+    phases: list[SolveOutcome],
+    notes: list[str],
+) -> SolveReport:
+    """Maximise column ``col`` by bisection on its lower bound.
+
+    For a bottleneck objective (``max r`` with ``r`` in every predicate row) the optimum
+    often equals the column's upper bound, which the encoder set to what any plan can
+    reach; feasibility MILPs are much easier for branch and bound than the optimisation.
+    So: try ``r >= hi − tol/2`` first (feasible: optimal within ``tol``); then halve
+    ``[lo, hi]`` (``lo`` = the best ``r`` found) with a feasibility solve at the
+    midpoint: feasible raises ``lo`` to the plan's ``r``, proven infeasible lowers ``hi``.
+    Stops when ``hi − lo <= tol = max(mip_gap·|hi|, 1e-4)`` (optimal within it) or when time
+    runs out (the best plan so far, ``bound = hi``).
+    """
+    if p1.x is None:  # the caller bisects only after phase 1 found a plan
+        return SolveReport(p1, name, tuple(phases), tuple(notes))
+    best = p1
+    lo = float(p1.x[col])
+    hi = float(model.col_hi[col])
+    zero = model.with_cost(np.zeros(model.num_cols))
+    cols = np.array([col], dtype=np.int64)
+    timed_out = False
+    tol = max(mip_gap * abs(hi), 1e-4)
+    target = hi - 0.5 * tol  # the bound itself is often a single point (a box's centre)
+    while hi - lo > tol:
+        remaining = time_limit_s - (time.perf_counter() - t0)
+        if remaining <= 0.05:
+            timed_out = True
+            break
+        trial = zero.with_col_bounds(cols, np.array([target]), np.array([model.col_hi[col]]))
+        out = run(trial, remaining, first_solution=True)
+        phases.append(out)
+        if out.x is not None:
+            best = out
+            lo = max(lo, float(out.x[col]))
+            say(
+                time.perf_counter() - t0, f"phase 2: plan with robustness {lo:.4g} (bound {hi:.4g})"
+            )
+        elif out.status == "infeasible":
+            hi = target
+        else:
+            timed_out = True
+            break
+        target = 0.5 * (lo + hi)
+    x = best.x if best.x is not None else p1.x
+    obj = float(model.cost @ x + model.offset)
+    gap = (hi - lo) / max(abs(hi), 1e-9)
+    status = "feasible" if timed_out and gap > mip_gap else "optimal"
+    if timed_out:
+        notes.append(f"time limit reached: best robustness {lo:.4g}, bound {hi:.4g}")
+    final = _replace(
+        best, x=x, status=status, objective=obj, bound=float(model.cost[col]) * hi, gap=gap
+    )
     return SolveReport(final, name, tuple(phases), tuple(notes))
 
 

@@ -130,7 +130,9 @@ def solve_gurobi(
                 fix="use solver='highs' or install a full Gurobi licence",
                 code="gurobi_size_limited",
             ) from exc
-        raise SolverError(f"gurobi failed: {exc}", fix="use solver='highs'", code="gurobi_unavailable") from exc
+        raise SolverError(
+            f"gurobi failed: {exc}", fix="use solver='highs'", code="gurobi_unavailable"
+        ) from exc
     grb = gp.GRB
     st = m.Status
     has_x = m.SolCount > 0

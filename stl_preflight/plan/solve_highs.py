@@ -109,7 +109,10 @@ def solve_highs(
         model.integrality.astype(np.int32),
     )
     if status == highspy.HighsStatus.kError:
-        raise SolverError("HiGHS refused the model (passModel failed)", fix="this is a bug in the encoder; report it")
+        raise SolverError(
+            "HiGHS refused the model (passModel failed)",
+            fix="this is a bug in the encoder; report it",
+        )
     if start is not None:
         sol = highspy.HighsSolution()
         sol.col_value = np.asarray(start, dtype=float).tolist()
@@ -122,7 +125,11 @@ def solve_highs(
         obj = float(out.objective_function_value)
         incumbents.append(obj)
         if on_incumbent is not None:
-            on_incumbent(obj, time.perf_counter() - t0, f"incumbent {obj:.6g} (gap {100 * float(out.mip_gap):.2g}%)")
+            on_incumbent(
+                obj,
+                time.perf_counter() - t0,
+                f"incumbent {obj:.6g} (gap {100 * float(out.mip_gap):.2g}%)",
+            )
 
     if model.num_binaries:
         h.cbMipImprovingSolution.subscribe(_improving)
@@ -138,7 +145,9 @@ def solve_highs(
         kind = "error"
     if kind == "timeout" and x is not None:
         kind = "feasible"
-    bound = float(info.mip_dual_bound) if model.num_binaries else float(info.objective_function_value)
+    bound = (
+        float(info.mip_dual_bound) if model.num_binaries else float(info.objective_function_value)
+    )
     gap = float(info.mip_gap) if model.num_binaries else 0.0
     return SolveOutcome(
         status=kind,

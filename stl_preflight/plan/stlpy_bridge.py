@@ -59,7 +59,6 @@ def to_stlpy(
 ) -> Any:
     """``f`` (or ``¬f``) as an stlpy formula over signals ordered as ``names``."""
     stl = _stl()
-    kw = dict(time_unit=time_unit, time_step_s=time_step_s, horizon_steps=horizon_steps)
 
     def rec(g: Formula, n: bool) -> Any:
         if isinstance(g, Ref):
@@ -67,11 +66,15 @@ def to_stlpy(
         if isinstance(g, Not):
             return rec(g.arg, not n)
         if isinstance(g, BoolConst):
-            raise SpecError("stlpy has no boolean constants", fix="drop true/false from the formula")
+            raise SpecError(
+                "stlpy has no boolean constants", fix="drop true/false from the formula"
+            )
         if isinstance(g, Predicate):
             form = linear_form(BinOp("-", g.lhs, g.rhs))
             if form is None:
-                raise SpecError("stlpy's MICP handles linear predicates only", fix="use linear predicates")
+                raise SpecError(
+                    "stlpy's MICP handles linear predicates only", fix="use linear predicates"
+                )
             coeffs, const = form
             a = np.zeros(len(names))
             for k, v in coeffs.items():
@@ -81,7 +84,11 @@ def to_stlpy(
                 le = stl.LinearPredicate(-a, const)  # -(a·y) - const >= 0  ⇔  g <= 0
                 ge = stl.LinearPredicate(a, -const)  # g >= 0
                 return (le.negation() | ge.negation()) if n else (le & ge)
-            pred = stl.LinearPredicate(-a, const) if g.op in ("<=", "<") else stl.LinearPredicate(a, -const)
+            pred = (
+                stl.LinearPredicate(-a, const)
+                if g.op in ("<=", "<")
+                else stl.LinearPredicate(a, -const)
+            )
             return pred.negation() if n else pred
         if isinstance(g, (And, Or)):
             parts = [rec(c, n) for c in g.args]
@@ -91,15 +98,17 @@ def to_stlpy(
                 out = (out & p) if use_and else (out | p)
             return out
         if isinstance(g, (Always, Eventually)):
-            a, b = g.interval.to_steps(**kw)  # type: ignore[arg-type]
+            s0, s1 = g.interval.to_steps(time_unit, time_step_s, horizon_steps)
             inner = rec(g.arg, n)
             always = isinstance(g, Always) != n
-            return inner.always(a, b) if always else inner.eventually(a, b)
+            return inner.always(s0, s1) if always else inner.eventually(s0, s1)
         if isinstance(g, Until):
             if n:
-                raise SpecError("a negated until has no stlpy form", fix="rewrite the negated until")
-            a, b = g.interval.to_steps(**kw)  # type: ignore[arg-type]
-            return rec(g.left, False).until(rec(g.right, False), a, b)
+                raise SpecError(
+                    "a negated until has no stlpy form", fix="rewrite the negated until"
+                )
+            s0, s1 = g.interval.to_steps(time_unit, time_step_s, horizon_steps)
+            return rec(g.left, False).until(rec(g.right, False), s0, s1)
         raise TypeError(f"not an STL formula node: {g!r}")
 
     return rec(f, neg)
@@ -116,7 +125,9 @@ def stlpy_robustness(
     """stlpy's robustness of ``f`` at step 0 of our trajectory ``signals``."""
     names = list(signals)
     y = np.vstack([np.asarray(signals[n], dtype=float) for n in names])
-    spec = to_stlpy(f, names, time_unit=time_unit, time_step_s=time_step_s, horizon_steps=horizon_steps)
+    spec = to_stlpy(
+        f, names, time_unit=time_unit, time_step_s=time_step_s, horizon_steps=horizon_steps
+    )
     return float(np.asarray(spec.robustness(y, 0)).ravel()[0])
 
 
@@ -143,9 +154,17 @@ def stlpy_micp(
     d = np.vstack([np.zeros((n, m)), np.eye(m)])
     sys_ = LinearSystem(dyn.ad, dyn.bd, c, d)
     names = list(dyn.state_names) + list(dyn.input_names)
-    spec = to_stlpy(f, names, time_unit=time_unit, time_step_s=time_step_s, horizon_steps=horizon_steps)
-    solver = GurobiMICPSolver(spec, sys_, np.asarray(x0, dtype=float), problem.steps + 1,
-                              robustness_cost=robustness_cost, verbose=verbose)
+    spec = to_stlpy(
+        f, names, time_unit=time_unit, time_step_s=time_step_s, horizon_steps=horizon_steps
+    )
+    solver = GurobiMICPSolver(
+        spec,
+        sys_,
+        np.asarray(x0, dtype=float),
+        problem.steps + 1,
+        robustness_cost=robustness_cost,
+        verbose=verbose,
+    )
     solver.AddControlBounds(dyn.input_lo, dyn.input_hi)
     solver.AddStateBounds(dyn.state_lo, dyn.state_hi)
     solver.AddRobustnessConstraint(problem.margin)

@@ -7,12 +7,24 @@ text and the mission geometry, so the key is a content hash of "piece text + mis
 geometry + start-independent settings": the start state is never part of it (the start
 is looked up in the cached value function afterwards), and an edited spec re-solves
 only the pieces whose arrays changed. Values are stored as compressed ``.npz``.
+
+**Writes happen off the call's critical path.** A value function is usable the moment it
+is in memory; persisting it (compression plus an SQLite commit with its fsync, 20-50 ms
+per value on this machine, most of a warm check) is only for the next process. So
+``put`` hands the Store write to one background thread (in order; the store is a new
+connection per call, so a thread of its own is safe). ``get`` sees queued writes,
+``flush_writes`` waits for them, ``clear_memory`` and interpreter exit flush first. A
+write that fails (disk full, locked database) only loses a cache entry.
 """
 
 from __future__ import annotations
 
+import atexit
 import hashlib
 import io
+import queue
+import sqlite3
+import threading
 from collections import OrderedDict
 from typing import Any
 
@@ -51,6 +63,11 @@ class ResultCache:
             self.hits += 1
             return _MEMORY[key]
         if self.store is not None:
+            queued = _PENDING.get((str(self.store.path), key))
+            if queued is not None:
+                _remember(key, queued)
+                self.hits += 1
+                return queued
             blob = self.store.cache_get(NAMESPACE, key)
             if blob is not None:
                 with np.load(io.BytesIO(blob)) as data:
@@ -66,9 +83,50 @@ class ResultCache:
             return
         _remember(key, arrays)
         if self.store is not None:
+            _enqueue(self.store, key, arrays)
+
+
+# --------------------------------------------------------------------------- the writer
+
+_QUEUE: queue.Queue[tuple[Store, str, dict[str, np.ndarray]]] = queue.Queue()
+_PENDING: dict[tuple[str, str], dict[str, np.ndarray]] = {}
+_LOCK = threading.Lock()
+_WRITER: list[threading.Thread] = []
+
+
+def _enqueue(store: Store, key: str, arrays: dict[str, np.ndarray]) -> None:
+    with _LOCK:
+        _PENDING[(str(store.path), key)] = arrays
+        if not _WRITER or not _WRITER[0].is_alive():
+            _WRITER[:] = [
+                threading.Thread(target=_write_loop, name="reach-cache-writer", daemon=True)
+            ]
+            _WRITER[0].start()
+    _QUEUE.put((store, key, arrays))
+
+
+def _write_loop() -> None:
+    while True:
+        store, key, arrays = _QUEUE.get()
+        try:
             buf = io.BytesIO()
             np.savez_compressed(buf, **arrays)  # type: ignore[arg-type]
-            self.store.cache_put(NAMESPACE, key, buf.getvalue())
+            store.cache_put(NAMESPACE, key, buf.getvalue())
+        except (sqlite3.Error, OSError):
+            pass  # a lost cache entry; the value is recomputed next time
+        finally:
+            with _LOCK:
+                _PENDING.pop((str(store.path), key), None)
+            _QUEUE.task_done()
+
+
+def flush_writes() -> None:
+    """Wait until every queued value function is in its Store."""
+    if _WRITER:
+        _QUEUE.join()
+
+
+atexit.register(flush_writes)
 
 
 def _remember(key: str, arrays: dict[str, np.ndarray]) -> None:
@@ -79,7 +137,9 @@ def _remember(key: str, arrays: dict[str, np.ndarray]) -> None:
 
 
 def clear_memory() -> None:
-    """Forget the in-process results (the benchmark's "warm, result cache cleared")."""
+    """Forget the in-process results (the benchmark's "warm, result cache cleared");
+    queued Store writes land first, so what was put is then in the Store."""
+    flush_writes()
     _MEMORY.clear()
 
 

@@ -72,11 +72,12 @@ def render_tube(
         label="start",
     )
     ax.text(
-        0.01, -0.12,
+        0.0, 1.008,
         "blue: starts from which this piece can be satisfied (t = 0); green dashed: target"
         + (f"; outlined: blocking {', '.join(highlight)}" if highlight else ""),
         transform=ax.transAxes, fontsize=8,
     )  # fmt: skip
+    ax.set_title(ax.get_title(), fontsize=12, pad=16)  # room for the caption under the title
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path)
     return path

@@ -15,7 +15,12 @@
   once; the earliest step ``k >= a`` at which ``R(k·dt) ∩ S_p ≠ ∅`` is the earliest
   deadline that makes ``F[a,k] p`` feasible (the single integrator can wait inside
   ``S_p`` for the next step). The start is a ball of one cell (a point has no negative
-  values on a grid), so ``k`` errs early by at most ``Δ / v_max`` seconds. For the box-bounded single integrator the forward problem is
+  values on a grid), which alone would make ``k`` early by at most ``Δ / v_max``
+  seconds; but the ball's value has a plateau at ``-Δ`` whose edge the first-order
+  scheme's diffusion rounds, so the front lags and ``k`` comes out late (about a second
+  at Δ = 0.25 m). ``check_feasibility`` therefore only uses ``k`` as the start of a short
+  walk with the piece's own tube (``_Run.confirm_deadline``). For ``q U[a,b] p`` the
+  forward set is confined to ``S_q`` (``path``). For the box-bounded single integrator the forward problem is
   the backward one with the same dynamics (the control set is symmetric), so the same
   solver runs it with solver time ``τ = -t``. For a double integrator this is computed
   on the 2-D abstraction and is a lower bound.
@@ -53,16 +58,13 @@ def target_check(p: Formula, ctx: ReachContext) -> Reason | None:
     ws = ctx.mission.workspace
     names = ctx.position_names
     bounds = {"x": ws.x, "y": ws.y, "z": ws.z or (0.0, 1.0)}
-    mesh = (
-        ctx.grid.mesh()
-        if ctx.grid.names == names
-        else position_grid(bounds, names, max(ctx.grid.spacings[:2])).mesh()
-    )
+    same = ctx.grid.names == names
+    mesh = ctx.mesh if same else position_grid(bounds, names, max(ctx.grid.spacings[:2])).mesh()
     inside = np.ones(next(iter(mesh.values())).shape, dtype=bool)
     for n in names:
         lo, hi = bounds[n]
         inside &= (mesh[n] >= lo - 1e-9) & (mesh[n] <= hi + 1e-9)
-    h = surface(p, mesh)
+    h = ctx.surface(p) if same else surface(p, mesh)
     spacing = max(ctx.grid.spacings[: len(names)])
     slack = spacing * math.sqrt(len(names)) / 2
     if float(h[inside].min()) <= slack:
@@ -160,10 +162,21 @@ class _Found(Exception):
 
 
 def earliest_step(
-    ctx: ReachContext, x0: dict[str, float], p: Formula, a_step: int, max_steps: int, tol_lo: float
+    ctx: ReachContext,
+    x0: dict[str, float],
+    p: Formula,
+    a_step: int,
+    max_steps: int,
+    tol_lo: float,
+    path: Formula | None = None,
 ) -> int | None:
     """The earliest step ``k >= a_step`` (``<= max_steps``) at which the forward reachable
-    set meets ``S_p``; None if it never does within ``max_steps``."""
+    set meets ``S_p``; None if it never does within ``max_steps``.
+
+    ``path`` (for ``path U[a,b] p``): the forward set is also confined to ``S_path``
+    (a state constraint ``max(h_C, h_path)``, as in the until tube), and it must meet
+    ``S_p ∩ S_path`` (``path`` holds up to and at the reach time).
+    """
     mesh = ctx.mesh
     names = ctx.position_names
     # the value must go negative inside the reachable set, so start from a ball of one cell
@@ -172,20 +185,25 @@ def earliest_step(
         np.float32
     )
     target = ctx.surface(p)
+    h_path = None if path is None else ctx.surface(path)
+    if h_path is not None:
+        target = ctx._combine(np.maximum, target, h_path)
     dt = ctx.dt
     found: list[int] = []
 
     def meets(values: np.ndarray) -> bool:
         return float(np.min(np.maximum(values, target))) < 0.0
 
-    if a_step <= 0 and meets(np.maximum(dist, ctx.avoid(ctx.active(0.0)))):
+    def constraint(t_s: float) -> np.ndarray:
+        c = ctx.avoid(ctx.active(t_s))
+        return c if h_path is None else ctx._combine(np.maximum, c, h_path)
+
+    if a_step <= 0 and meets(np.maximum(dist, constraint(0.0))):
         return 0
     stretches = []
     for k in range(max_steps):
         mid = (k + 0.5) * dt
-        stretches.append(
-            Stretch(-k * dt, -(k + 1) * dt, None, ctx.avoid(ctx.active(mid)), label=str(k + 1))
-        )
+        stretches.append(Stretch(-k * dt, -(k + 1) * dt, None, constraint(mid), label=str(k + 1)))
 
     def on_boundary(stretch: Stretch, values: np.ndarray) -> None:
         k = int(stretch.label)

@@ -143,6 +143,8 @@ def solve(
 
     ``on_boundary(stretch, V)`` is called with the value at each stretch's ``t_lo``.
     ``early_stop=False`` integrates every second (the naive baseline does this).
+    ``progress(done, total, message)`` (solver seconds) is called with ``done = 0`` at the
+    start, after every chunk, and with ``done = total`` at the end.
     """
     t0 = time.perf_counter()
     stats = SolveStats()
@@ -158,6 +160,8 @@ def solve(
     values = jnp.asarray(problem.terminal, dtype=jnp.float32)
     prev_arrays: tuple[int, int] | None = None
     converged = False
+    if progress is not None:
+        progress(0.0, total, f"{label} start")
     for stretch in problem.stretches:
         target = big if stretch.target is None else jnp.asarray(stretch.target, dtype=jnp.float32)
         constraint = (
@@ -193,11 +197,28 @@ def solve(
             on_boundary(stretch, np.asarray(values))
     out = np.asarray(values)
     stats.seconds = time.perf_counter() - t0
+    if progress is not None:
+        progress(total, total, f"{label} done")
     return out, stats
 
 
 def interpolate(grid: GridSpec, values: np.ndarray, point: Sequence[float]) -> float:
-    """``grid.interpolate`` (multilinear) of ``values`` at ``point``; nan outside the grid."""
-    return float(
-        grid.hj_grid().interpolate(jnp.asarray(values), jnp.asarray(point, dtype=jnp.float32))
-    )
+    """Multilinear interpolation of ``values`` at ``point``; nan outside the grid.
+
+    The same formula as ``hj.Grid.interpolate`` (no periodic axes here), in numpy: the
+    verdict needs one number, and a device round trip per lookup is pure dispatch cost.
+    """
+    arr = np.asarray(values)
+    base: list[int] = []
+    frac: list[float] = []
+    for lo, hi, n, p in zip(grid.lo, grid.hi, grid.shape, point, strict=True):
+        if not lo <= p <= hi:
+            return float("nan")
+        u = (p - lo) / ((hi - lo) / (n - 1))
+        i = min(max(int(np.floor(u)), 0), n - 2)
+        base.append(i)
+        frac.append(u - i)
+    cube = arr[tuple(slice(i, i + 2) for i in base)].astype(np.float64)
+    for w in frac:  # contract the leading axis each time
+        cube = (1.0 - w) * cube[0] + w * cube[1]
+    return float(cube)

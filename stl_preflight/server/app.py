@@ -10,29 +10,29 @@ imported inside the handlers, so the server starts fast. Results are pydantic mo
 PNG as image content.
 """
 
-import json
 import logging
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from functools import partial
 from importlib import import_module
 from importlib.util import find_spec
-from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar
 
 import anyio
 import anyio.from_thread
 import anyio.to_thread
-import yaml
-from mcp.server.mcpserver import Context, Image, MCPServer
-from mcp.server.mcpserver.exceptions import ResourceNotFoundError, ToolError
+from mcp.server.mcpserver import Context, MCPServer
+from mcp.server.mcpserver.exceptions import ToolError
 from mcp.shared.exceptions import MCPError
-from mcp_types import CallToolResult, ContentBlock, TextContent, ToolAnnotations
+from mcp_types import CallToolResult, ToolAnnotations
 from pydantic import BaseModel, Field, ValidationError
 
 from stl_preflight import __version__
 from stl_preflight.config import Settings
-from stl_preflight.errors import NotFoundError, PreflightError
+from stl_preflight.errors import PreflightError
+from stl_preflight.server.prompt_handlers import register_prompts
+from stl_preflight.server.resources import register_resources
+from stl_preflight.server.results import report_lead, tool_result, trim_plan, trim_report
 from stl_preflight.store import Store
 from stl_preflight.tools.common import Level, MissionRef, SpecInput
 from stl_preflight.tools.decompose import DecomposeResult
@@ -45,16 +45,21 @@ ProgressFn = Callable[[float, float | None, str], None]
 
 INSTRUCTIONS = """\
 stl-preflight checks a drone mission written in Signal Temporal Logic (STL) before it is
-planned or flown. The loop:
-1. Read the map (describe_mission, or the translate_command prompt) and translate the
-   person's command into a spec {"stl_formula", "atomic_predicates", "time_unit"}.
+planned or flown. The loop, one tool call per step:
+1. Translate the person's command into a spec {"stl_formula", "atomic_predicates",
+   "time_unit"} for a mission (the translate_command prompt gives the map and the format;
+   describe_mission shows the map).
 2. decompose_stl(spec, mission): on an error, fix the spec as the message says and retry.
-   The pieces get IDs s1, s2, ... (stable for the same spec and level).
-3. check_feasibility(spec, mission): if infeasible, tell the person which pieces (IDs,
-   texts) cannot be done and why, in terms of the map, suggest a change, and re-translate.
-4. If feasible (or pieces_feasible): plan_mission(spec, mission) gives a verified plan_id.
-5. execute_on_drone(plan_id, backend="sim") only after the person agrees; report the
-   post-flight check. Use flight_status / abort_flight to follow or stop a flight.
+   The pieces get IDs s1, s2, ... (the same spec and level always give the same IDs).
+3. check_feasibility(spec, mission): if infeasible, tell the person which pieces (IDs)
+   cannot be done, why in terms of the map, and what change to the command would help
+   (the explain_infeasibility prompt, with the report_id, writes that feedback; repair_spec
+   proposes a corrected spec). Check the edited spec again.
+4. feasible or pieces_feasible: plan_mission(spec, mission) returns a verified plan_id.
+5. execute_on_drone(plan_id, backend="sim") only after the person agreed; report the
+   post-flight check (flight_status / abort_flight follow or stop a flight).
+Results are small by default (detail=true for everything); stored reports, plans and
+flights are resources: report://{report_id}, plan://{plan_id}, flight://{flight_id}.
 """
 
 
@@ -92,22 +97,6 @@ async def run_sync(fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> T:
     """``fn(*args, **kwargs)`` in a worker thread, with core errors turned into ``ToolError``."""
     with tool_errors():
         return await anyio.to_thread.run_sync(partial(fn, *args, **kwargs))
-
-
-def with_pictures(model: BaseModel, *, lead: str | None = None) -> CallToolResult:
-    """The model as structured content + JSON text, plus every PNG in ``model.pictures``."""
-    data = model.model_dump(mode="json", by_alias=True)
-    content: list[ContentBlock] = []
-    if lead:
-        content.append(TextContent(type="text", text=lead))
-    content.append(TextContent(type="text", text=json.dumps(data, ensure_ascii=False)))
-    for picture in getattr(model, "pictures", None) or ():
-        path = Path(picture)
-        if path.is_file():
-            content.append(Image(path=path).to_image_content())
-        else:
-            log.warning("picture %s listed in a result does not exist", path)
-    return CallToolResult(content=content, structured_content=data)
 
 
 def _available(module: str) -> bool:
@@ -176,13 +165,14 @@ def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None
     @server.tool(
         annotations=read_only("Decompose STL"),
         description=(
-            "Parse an STL spec (the paper's JSON format) and rewrite it into a conjunction of "
-            "simpler subformulas with stable IDs s1, s2, ... (same spec and level → same IDs). "
-            "Call it first, right after translating a command: parse errors come back with the "
-            "position and a fix. Each piece says which rewrite rule made it and whether it is "
-            "exact (its verdict speaks for the whole spec) or conservative (then parent_text is "
-            "the un-split formula). With a mission, region names resolve against the map and the "
-            "spec is linted against it."
+            "Call first, right after translating a command into STL (and after every edit of the spec). "
+            "Parses the spec (the paper's JSON format) and rewrites it into a conjunction of simpler "
+            "subformulas with IDs s1, s2, ...; the same spec and level always give the same IDs, and "
+            "check_feasibility, plan_mission and the flight report use these IDs. A parse error comes "
+            "back with the position and a fix: apply it and call again. Each piece says which rewrite "
+            "rule made it and whether it is exact (its verdict speaks for the whole spec) or "
+            "conservative (parent_text is the un-split formula). With a mission, region names resolve "
+            "against the map and the spec is linted against it."
         ),
     )
     async def decompose_stl(
@@ -202,8 +192,9 @@ def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None
     @server.tool(
         annotations=read_only("List missions"),
         description=(
-            "List the bundled missions (name, vehicle, clock, region names by role, example specs). "
-            "Call describe_mission for the full map of one."
+            "Call when the person has not named a mission, or to see which exist: the bundled missions "
+            "(name, vehicle, clock, region names by role, example specs). describe_mission gives the "
+            "full map of one."
         ),
     )
     async def list_missions() -> MissionList:
@@ -214,9 +205,10 @@ def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None
     @server.tool(
         annotations=read_only("Describe mission"),
         description=(
-            "Describe a mission: the mission object (workspace, vehicle, start, regions with boxes, "
-            "roles and active windows, clock, examples) as structured content, a text summary, and "
-            "a PNG of the map. Read it before translating a command into STL for this mission."
+            "Call before translating a command for a mission: the mission object (workspace, vehicle, "
+            "start, regions with boxes, roles and active windows, clock, examples) as structured "
+            "content, a text summary and a PNG of the map. The region names (o1, g1, school, ...) may be "
+            "used in a spec without defining them."
         ),
     )
     async def describe_mission(
@@ -225,7 +217,7 @@ def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None
         from stl_preflight.tools.missions import describe_mission as core
 
         result = await run_sync(core, mission, settings=settings)
-        return with_pictures(result, lead=result.summary)
+        return tool_result(result, lead=result.summary)
 
     _register_pipeline_tools(server, settings, store)
 
@@ -256,6 +248,12 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
                 "all, none, or a list of subformula IDs"
             ),
         ] = "infeasible",
+        detail: Annotated[
+            bool,
+            Field(
+                description="false (default): a compact report (verdicts, IDs, reasons, warnings); true: also grid values, tolerances, timings, info lint"
+            ),
+        ] = False,
     ) -> Any:
         report = await run_core(
             feasibility,
@@ -270,19 +268,22 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             progress=progress_bridge(ctx),
             pictures=pictures,
         )
-        return with_pictures(report)
+        return tool_result(report, lead=report_lead(report), trim=trim_report, detail=detail)
 
     check_feasibility.__annotations__["return"] = _result_annotation(report_model)
     server.add_tool(
         check_feasibility,
         annotations=read_only("Check feasibility"),
         description=(
-            "Check with Hamilton-Jacobi reachability whether the vehicle can satisfy each subformula "
-            "of the spec from its start (call after decompose_stl, before plan_mission). Verdict: "
-            "infeasible (infeasible_ids lists the pieces; each has a reason sentence, blocking regions "
-            "and the earliest feasible deadline), marginal (numerically undecided), pieces_feasible "
-            "(every piece can be done alone) or feasible (a verified plan witnesses the whole spec). "
-            "Explain infeasible pieces to the person by ID and reason, in terms of the map."
+            "Call after decompose_stl succeeded and before plan_mission. Checks with Hamilton-Jacobi "
+            "reachability whether the vehicle can satisfy each subformula (IDs as in decompose_stl) "
+            "from its start. verdict: infeasible (infeasible_ids lists the pieces that cannot be done; "
+            "each has a reason sentence, the blocking regions and the earliest feasible deadline), "
+            "marginal (numerically undecided), pieces_feasible (every piece can be done on its own: "
+            "plan next) or feasible (a verified plan witnesses the whole spec). On infeasible, explain "
+            "it to the person by ID and reason in terms of the map (the explain_infeasibility prompt "
+            "takes the report_id) and suggest a change; never plan an infeasible spec. The report is "
+            "stored as report://{report_id}; detail=true returns grid values and timings too."
         ),
     )
 
@@ -310,6 +311,12 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
                 description="also plan the original (undecomposed) spec and draw both trajectories"
             ),
         ] = False,
+        detail: Annotated[
+            bool,
+            Field(
+                description="false (default): the waypoints are left out (plan://{plan_id} has them); true: include them"
+            ),
+        ] = False,
     ) -> Any:
         result = await run_core(
             planning,
@@ -326,7 +333,7 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             progress=progress_bridge(ctx),
             compare_original=compare_original,
         )
-        return with_pictures(result)
+        return tool_result(result, lead=result.message, trim=trim_plan, detail=detail)
 
     plan_mission.__annotations__["return"] = _result_annotation(plan_model)
     server.add_tool(
@@ -339,10 +346,11 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             open_world_hint=False,
         ),
         description=(
-            "Plan a trajectory that satisfies the spec (MILP, HiGHS by default) after check_feasibility "
-            "passed. The plan is re-checked with the robustness monitor on the ORIGINAL spec; only a "
-            "plan that passes gets a plan_id (stored; pass it to execute_on_drone). Infeasible or timed "
-            "out: a status and no plan."
+            "Call when check_feasibility said feasible or pieces_feasible. Plans a trajectory that "
+            "satisfies the spec (MILP, HiGHS by default) and re-checks it with the robustness monitor "
+            "on the ORIGINAL spec; only a plan that passes gets a plan_id (stored as plan://{plan_id}; "
+            "pass it to execute_on_drone). status infeasible or timeout: no plan (run "
+            "check_feasibility, or raise time_limit_s). The waypoints are left out unless detail=true."
         ),
     )
 
@@ -388,7 +396,7 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             store=store,
             progress=progress_bridge(ctx),
         )
-        return with_pictures(result)
+        return tool_result(result, lead=result.message)
 
     execute_on_drone.__annotations__["return"] = _result_annotation(flight_model)
     server.add_tool(
@@ -401,12 +409,13 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             open_world_hint=True,
         ),
         description=(
-            "Fly a verified plan (plan_id from plan_mission) on a vehicle: sim (default), a Crazyflie or "
-            "a PX4/ArduPilot vehicle. Gates, in order: the plan exists and was verified, it stays in the "
-            "geofence and speed limits, the person confirmed (dialog, or confirm=true), real vehicles "
-            "only if the server allows them, preflight passes. After landing, the flown trajectory is "
-            "checked against the spec (robustness, violated subformula IDs). Never call without the "
-            "person's agreement."
+            "Call only after the person agreed to fly this plan_id (from plan_mission). Flies it on sim "
+            "(default, the built-in simulator), a Crazyflie or a PX4/ArduPilot vehicle. Gates, in order: "
+            "the plan exists and was verified, it stays in the geofence and speed limits, the person "
+            "confirmed (a dialog where the client supports it, else confirm=true), real vehicles only if "
+            "the server allows them, preflight passes. Returns a flight_id (flight://{flight_id}); after "
+            "landing, the flown trajectory is checked against the spec (robustness, violated_ids = the "
+            "subformula IDs the flight violated)."
         ),
     )
 
@@ -416,7 +425,7 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
         report = await run_core(
             execute, "flight_status", "flight_status", flight_id, settings=settings, store=store
         )
-        return with_pictures(report)
+        return tool_result(report, lead=report.message)
 
     flight_status.__annotations__["return"] = _result_annotation(flight_model)
     server.add_tool(
@@ -424,7 +433,10 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
         annotations=ToolAnnotations(
             title="Flight status", read_only_hint=True, idempotent_hint=True, open_world_hint=False
         ),
-        description="The status of a flight (flying, landed, aborted, ...) and, once landed, its post-flight check.",
+        description=(
+            "Follow a flight started by execute_on_drone (flight_id): its status (in_progress, completed, "
+            "aborted, failed) and, once landed, the post-flight check."
+        ),
     )
 
     async def abort_flight(
@@ -433,7 +445,7 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
         report = await run_core(
             execute, "abort_flight", "abort_flight", flight_id, settings=settings, store=store
         )
-        return with_pictures(report)
+        return tool_result(report, lead=report.message)
 
     abort_flight.__annotations__["return"] = _result_annotation(flight_model)
     server.add_tool(
@@ -445,7 +457,10 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             idempotent_hint=True,
             open_world_hint=True,
         ),
-        description="Stop a flight at once: the vehicle holds and lands (or stops, if it cannot land).",
+        description=(
+            "Call at once when the person asks to stop, or something looks wrong: the vehicle of "
+            "flight_id holds and lands (or stops its motors if not airborne yet)."
+        ),
     )
 
 
@@ -483,115 +498,6 @@ async def _elicit_confirmation(
     )
 
 
-# --------------------------------------------------------------------------- resources
-
-
-def _register_resources(server: MCPServer, store: Store) -> None:
-    from stl_preflight.mission.loader import (
-        bundled_names,
-        dump_mission,
-        load_mission,
-        mission_schema,
-    )
-
-    def mission_yaml(name: str) -> str:
-        canonical = name.strip().lower().replace("_", "-")
-        if canonical not in bundled_names():
-            raise ResourceNotFoundError(
-                f"no bundled mission {name!r}; the bundled missions are: {', '.join(bundled_names())}"
-            )
-        return yaml.safe_dump(
-            dump_mission(load_mission(canonical)), sort_keys=False, allow_unicode=True
-        )
-
-    server.resource(
-        "mission://{name}",
-        name="mission",
-        description="A bundled mission in the mission format (YAML).",
-        mime_type="application/yaml",
-    )(mission_yaml)
-
-    def bundled_yaml(name: str) -> Callable[[], str]:
-        def read() -> str:
-            return mission_yaml(name)
-
-        read.__name__ = f"mission_{name.replace('-', '_')}"
-        return read
-
-    for bundled in bundled_names():
-        server.resource(
-            f"mission://{bundled}",
-            name=f"mission {bundled}",
-            description=f"The bundled mission {bundled} (YAML).",
-            mime_type="application/yaml",
-        )(bundled_yaml(bundled))
-
-    def schema() -> str:
-        return json.dumps(mission_schema(), indent=2)
-
-    server.resource(
-        "schema://mission",
-        name="mission schema",
-        description="JSON schema of the mission format (tool argument `mission` as an object).",
-        mime_type="application/schema+json",
-    )(schema)
-
-    def record(kind: str, record_id: str) -> str:
-        try:
-            body = store.get(kind, record_id)
-        except NotFoundError as exc:
-            raise ResourceNotFoundError(str(exc)) from exc
-        return json.dumps(body, indent=2, sort_keys=True)
-
-    def plan(plan_id: str) -> str:
-        return record("plan", plan_id)
-
-    def report(report_id: str) -> str:
-        return record("report", report_id)
-
-    def flight(flight_id: str) -> str:
-        body = json.loads(record("flight", flight_id))
-        body["telemetry_samples"] = len(store.telemetry(flight_id))
-        return json.dumps(body, indent=2, sort_keys=True)
-
-    for uri, fn, what in (
-        (
-            "plan://{plan_id}",
-            plan,
-            "A stored plan: spec, mission, waypoints, robustness, solver stats.",
-        ),
-        ("report://{report_id}", report, "A stored feasibility report."),
-        (
-            "flight://{flight_id}",
-            flight,
-            "A stored flight: plan_id, backend, status, post-flight check.",
-        ),
-    ):
-        server.resource(
-            uri, name=uri.split(":")[0], description=what, mime_type="application/json"
-        )(fn)
-
-
-# --------------------------------------------------------------------------- prompts
-
-
-def _register_prompts(server: MCPServer) -> None:
-    def translate_command(command: str, mission: str = "school-bus") -> str:
-        """Translate a natural-language mission command into STL for a mission's map.
-
-        The prompt gives the map (regions with boxes and roles, workspace, vehicle, start,
-        clock), the spec format and its conventions, and worked examples.
-        """
-        from stl_preflight.prompts.translate import translate_command_prompt
-
-        try:
-            return translate_command_prompt(command, mission)
-        except PreflightError as exc:
-            raise ValueError(str(exc)) from exc
-
-    server.prompt(name="translate_command", title="Translate a command into STL")(translate_command)
-
-
 # --------------------------------------------------------------------------- entry
 
 
@@ -608,8 +514,8 @@ def build_server(settings: Settings | None = None) -> MCPServer:
         log_level="INFO",
     )
     _register_tools(server, settings, store)
-    _register_resources(server, store)
-    _register_prompts(server)
+    register_resources(server, store)
+    register_prompts(server, store)
     return server
 
 

@@ -3,6 +3,7 @@
     stl-preflight serve [--transport stdio|http] [--host 127.0.0.1] [--port 8000]
                         [--data-dir D] [--allow-real-vehicle]
     stl-preflight demo [--out DIR]
+    stl-preflight agent "COMMAND" --mission M [--model NAME] [--max-turns N] [--no-fly]
     stl-preflight decompose|check|plan SPEC.json --mission M [--level L] [--json]
     stl-preflight missions [--schema]
     stl-preflight --version
@@ -71,6 +72,25 @@ def _parser() -> argparse.ArgumentParser:
     demo.add_argument(
         "--out", type=Path, default=Path("demo-output"), help="folder for the pictures"
     )
+
+    agent = sub.add_parser(
+        "agent",
+        help="an LLM (Anthropic API) runs the loop on a command: translate, check, plan, fly on sim",
+    )
+    agent.add_argument("text", metavar="COMMAND", help="the mission command, in natural language")
+    agent.add_argument(
+        "--mission", "-m", required=True, help="bundled mission name or mission file"
+    )
+    agent.add_argument(
+        "--model", default=None, help="model name (default: env STL_PREFLIGHT_MODEL, else a Sonnet)"
+    )
+    agent.add_argument(
+        "--max-turns", type=int, default=12, help="most model calls before it stops (default 12)"
+    )
+    agent.add_argument(
+        "--no-fly", action="store_true", help="plan only: never call execute_on_drone"
+    )
+    data_dir(agent)
 
     for name, what in (
         ("decompose", "decompose a spec into subformulas with IDs"),
@@ -201,6 +221,17 @@ def main(argv: Sequence[str] | None = None) -> int:
             from stl_preflight.server.demo import run_demo
 
             return run_demo(args.out)
+        elif args.command == "agent":
+            from stl_preflight.agent.loop import main as agent_main
+
+            return agent_main(
+                args.text,
+                args.mission,
+                model=args.model,
+                max_turns=args.max_turns,
+                fly=not args.no_fly,
+                data_dir=args.data_dir,
+            )
         elif args.command == "missions":
             _missions(args)
         else:

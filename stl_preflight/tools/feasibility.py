@@ -35,6 +35,7 @@ from stl_preflight.reach.budget import check_horizon
 from stl_preflight.reach.cache import ResultCache
 from stl_preflight.reach.check import Env, Outcome, check, grid_check, pick_model
 from stl_preflight.reach.pictures import render_tube
+from stl_preflight.reach.progress import CheckProgress
 from stl_preflight.reach.reasons import (
     blocking,
     candidates,
@@ -50,9 +51,19 @@ from stl_preflight.reach.report import (
     SubformulaResult,
 )
 from stl_preflight.reach.solver import ProgressFn, enable_compilation_cache
-from stl_preflight.reach.surfaces import AvoidRegion
+from stl_preflight.reach.surfaces import AvoidRegion, rho
 from stl_preflight.reach.tubes import Obstacle, ReachContext, horizon_steps, nnf
-from stl_preflight.stl.ast import Formula, Ref, Spec, unref
+from stl_preflight.reach.verdicts import Tolerance
+from stl_preflight.stl.ast import (
+    Eventually,
+    Formula,
+    Interval,
+    Ref,
+    Spec,
+    Until,
+    is_temporal_free,
+    unref,
+)
 from stl_preflight.stl.decompose import Decomposition, Subformula, decompose
 from stl_preflight.stl.printer import to_text
 from stl_preflight.store import Store
@@ -88,8 +99,11 @@ def check_feasibility(
     timings["decompose_s"] = time.perf_counter() - t
 
     if settings.reach_cache:
-        enable_compilation_cache(settings.data_dir / "jax-cache")
-    run = _Run(m, sp, x0, settings, ResultCache(store, enabled=settings.reach_cache), progress)
+        enable_compilation_cache(Path(settings.data_dir) / "jax-cache")
+    n = len(dec.subformulas)
+    tracker = CheckProgress(progress, n)
+    chunks = tracker.chunk if progress is not None else None
+    run = _Run(m, sp, x0, settings, ResultCache(store, enabled=settings.reach_cache), chunks)
     for sub in dec.subformulas:
         check_horizon(
             horizon_steps(sub.formula, run.context("position")), settings.max_horizon_steps, sub.id
@@ -98,16 +112,15 @@ def check_feasibility(
     t = time.perf_counter()
     results: list[SubformulaResult] = []
     outcomes: dict[str, Outcome] = {}
-    n = len(dec.subformulas)
     for i, sub in enumerate(dec.subformulas):
-        if progress is not None:
-            progress(float(i), float(n), f"checking {sub.id}: {sub.text}")
+        tracker.piece(i, sub.id, f"checking {sub.id}: {sub.text}")
         out = run.check_piece(sub.formula)
         outcomes[sub.id] = out
         results.append(_result(sub, out))
     timings["pieces_s"] = time.perf_counter() - t
 
     t = time.perf_counter()
+    tracker.piece(n, "re-check", "re-checking parents of infeasible pieces, drawing pictures")
     parents = [
         run.parent_check(sub, r)
         for sub, r in zip(dec.subformulas, results, strict=True)
@@ -130,8 +143,7 @@ def check_feasibility(
     report.timings = {k: round(v, 4) for k, v in timings.items()}
     if store is not None:
         report.report_id = store.put("report", report.model_dump())
-    if progress is not None:
-        progress(float(n), float(n), f"verdict: {report.verdict}")
+    tracker.finish(f"verdict: {report.verdict}")
     return report
 
 
@@ -233,7 +245,7 @@ class _Run:
             self._contexts[which] = ReachContext(
                 self.mission, model.grid, model.dynamics, model.method, _obstacles(self.mission, npos),
                 self.spec.time_unit, model.accuracy, self.cache, speed_limit=model.speed_limit,
-                position_names=model.grid.names[:npos],
+                progress=self.progress, position_names=model.grid.names[:npos],
             )  # fmt: skip
         return self._contexts[which]
 
@@ -270,6 +282,11 @@ class _Run:
             sub = grid_check(g, self.env, ctx)
             return sub.verdict == "feasible"
 
+        if isinstance(node, Until) and _deadline_shape(node) and float(rho(node.left, self.x0)) < 0:
+            return [Reason(
+                kind="start_violates",
+                message=f"the start does not satisfy {_name(node.left)}, which must hold until {_name(p)}",
+            )]  # fmt: skip
         if out.ctx is pos or pick_model(g, self.env) == "position":
             cands = candidates(pos, self.x0, p, hi_s, self.settings.reach_max_blocking_candidates)
             blocked = blocking(pos, feasible_without, cands) if cands else None
@@ -283,26 +300,75 @@ class _Run:
                     kind="blocked_by", regions=sorted(blocked),
                     message=f"removing {names} ({how if len(blocked) > 1 else 'alone'}) would make it feasible",
                 ))  # fmt: skip
-            if isinstance(unref(g), type(node)) and is_eventually(node):
-                limit = min(
-                    self.settings.max_horizon_steps,
-                    max(2 * self.mission.horizon_steps, 2 * b, b + 10),
-                )
-                lo = tol.lo if tol is not None else 0.05
-                k = earliest_step(pos, self.x0, p, a, limit, lo)
-                bound = self.mission.vehicle.is_double
-                if k is None:
-                    reasons.append(Reason(
-                        kind="deadline", never_within_steps=limit,
-                        message=f"the target cannot be reached at any step up to {limit}",
-                    ))  # fmt: skip
-                elif k > b:
-                    reasons.append(Reason(
-                        kind="deadline", earliest_step=k, lower_bound=bound,
-                        message=(f"the earliest feasible deadline is {'at least ' if bound else ''}step {k} "
-                                 f"(the window ends at step {b})"),
-                    ))  # fmt: skip
+            if isinstance(unref(g), type(node)) and _deadline_shape(node):
+                reasons += self.deadline_reasons(node, p, a, b, tol)
         return reasons
+
+    def deadline_reasons(
+        self, node: Eventually | Until, p: Formula, a: int, b: int, tol: Tolerance | None
+    ) -> list[Reason]:
+        """The earliest deadline for ``F[a,b] p`` / ``left U[a,b] p`` (``reasons.earliest_step``)."""
+        pos = self.context("position")
+        path = node.left if isinstance(node, Until) else None
+        keeping = "" if path is None else f" while keeping {_name(path)}"
+        limit = min(
+            self.settings.max_horizon_steps, max(2 * self.mission.horizon_steps, 2 * b, b + 10)
+        )
+        lo = tol.lo if tol is not None else 0.05
+        k = earliest_step(pos, self.x0, p, a, limit, lo, path=path)
+        bound = self.mission.vehicle.is_double
+        if k is not None and k > b:
+            k, confirmed = self.confirm_deadline(node, a, b, k, limit)
+            bound = bound or not confirmed
+        if k is None:
+            return [Reason(
+                kind="deadline", never_within_steps=limit,
+                message=f"the target cannot be reached{keeping} at any step up to {limit}",
+            )]  # fmt: skip
+        if k > b:
+            return [Reason(
+                kind="deadline", earliest_step=k, lower_bound=bound,
+                message=(f"the earliest feasible deadline{keeping} is {'at least ' if bound else ''}"
+                         f"step {k} (the window ends at step {b})"),
+            )]  # fmt: skip
+        return []
+
+    def confirm_deadline(
+        self, node: Eventually | Until, a: int, b: int, k_est: int, limit: int, tries: int = 4
+    ) -> tuple[int, bool]:
+        """The smallest deadline near ``k_est`` at which the tube itself proves the piece
+        feasible, and whether one was found (else ``k_est``, then only a lower bound).
+
+        The forward set of ``earliest_step`` grows from a one-cell ball whose value has a
+        plateau at ``-Δ``; the first-order scheme's diffusion rounds the plateau's edge
+        and makes the front lag (late by about a second on a 0.25 m grid). Feasibility of
+        ``F[a,k]`` / ``U[a,k]`` is monotone in ``k``, so a short walk from the estimate with
+        the verdict's own tube (each try one solve, cached) gives the deadline the check
+        will accept: the one to suggest.
+        """
+        pos = self.context("position")
+        scale = 1.0 if pos.time_unit == "step" else pos.dt
+
+        def ok(k: int) -> bool:
+            iv = Interval(a * scale, k * scale)
+            f = (
+                Eventually(iv, node.arg)
+                if isinstance(node, Eventually)
+                else Until(iv, node.left, node.right)
+            )
+            return grid_check(nnf(f), self.env, pos).verdict == "feasible"
+
+        k = k_est
+        if ok(k):
+            for _ in range(tries):
+                if k - 1 <= b or not ok(k - 1):
+                    break
+                k -= 1
+            return k, True
+        for k in range(k_est + 1, min(limit, k_est + tries) + 1):
+            if ok(k):
+                return k, True
+        return k_est, False
 
     # ------------------------------------------------------------------ parents
     def parent_check(self, sub: Subformula, r: SubformulaResult) -> ParentCheck:
@@ -378,10 +444,13 @@ class _Run:
         return paths
 
 
-def is_eventually(node: Any) -> bool:
-    from stl_preflight.stl.ast import Eventually
+def _deadline_shape(node: Any) -> bool:
+    """``F[a,b] p`` or ``left U[a,b] p`` with state formulas (``reach_target`` checked ``p``)."""
+    return isinstance(node, Eventually) or (isinstance(node, Until) and is_temporal_free(node.left))
 
-    return isinstance(node, Eventually)
+
+def _name(f: Formula) -> str:
+    return f.name if isinstance(f, Ref) else to_text(f)
 
 
 def _nnf_ok(f: Formula) -> bool:
@@ -465,13 +534,15 @@ def _sentence(sub: Subformula, out: Outcome) -> str:
         parts.append(f"{' and '.join(kinds['blocked_by'].regions)} block every way to {tname}")
     if "deadline" in kinds:
         d = kinds["deadline"]
+        top = unref(sub.formula)
+        keep = f" while keeping {_name(top.left)}" if isinstance(top, Until) else ""
         if d.earliest_step is not None:
             parts.append(
-                f"{tname} cannot be reached before step {d.earliest_step}"
+                f"{tname} cannot be reached{keep} before step {d.earliest_step}"
                 + (" (a lower bound from the 2-D abstraction)" if d.lower_bound else "")
             )
         elif "blocked_by" not in kinds:
-            parts.append(f"{tname} cannot be reached within {d.never_within_steps} steps")
+            parts.append(f"{tname} cannot be reached{keep} within {d.never_within_steps} steps")
     if not parts:
         parts.append("no trajectory of the vehicle satisfies it")
     return f"{head} is infeasible: " + "; ".join(parts) + "."

@@ -27,7 +27,14 @@ from stl_preflight.config import Settings
 from stl_preflight.mission.loader import load_mission
 from stl_preflight.mission.model import Mission
 from stl_preflight.mission.resolve import parse_for_mission
-from stl_preflight.plan.planner import Attempt, plan_pieces, plan_record, planning_steps, solver_stats, waypoints
+from stl_preflight.plan.planner import (
+    Attempt,
+    plan_pieces,
+    plan_record,
+    planning_steps,
+    solver_stats,
+    waypoints,
+)
 from stl_preflight.plan.problem import OBJECTIVES
 from stl_preflight.plan.solve import ProgressFn
 from stl_preflight.stl.ast import Spec
@@ -74,7 +81,9 @@ class DecompositionInfo(BaseModel):
     planned_on: Literal["decomposed", "original"] = Field(
         description="which formula the MILP planned: the level's conjunction of pieces, or the original spec"
     )
-    exact: bool = Field(description="the pieces are equivalent to the original (else they imply it)")
+    exact: bool = Field(
+        description="the pieces are equivalent to the original (else they imply it)"
+    )
     subformulas: list[dict[str, Any]] = Field(description="id, text, rule, exact of each piece")
 
 
@@ -93,19 +102,29 @@ class PlanResult(BaseModel):
 
     status: PlanStatus
     message: str
-    plan_id: str | None = Field(None, description="set only for a plan the monitor accepted (stored)")
+    plan_id: str | None = Field(
+        None, description="set only for a plan the monitor accepted (stored)"
+    )
     mission: str
     objective: str
-    robustness: float | None = Field(None, description="robustness of the plan on the ORIGINAL spec (step 0)")
-    map_robustness: float | None = Field(None, description="min distance-like margin to active obstacles")
+    robustness: float | None = Field(
+        None, description="robustness of the plan on the ORIGINAL spec (step 0)"
+    )
+    map_robustness: float | None = Field(
+        None, description="min distance-like margin to active obstacles"
+    )
     min_margin: float = Field(description="the robustness margin the planner demanded")
-    completion_step: float | None = Field(None, description="objective=earliest: the step of the last eventuality")
+    completion_step: float | None = Field(
+        None, description="objective=earliest: the step of the last eventuality"
+    )
     time_step_s: float = Field(description="seconds between waypoints")
     horizon_steps: int = Field(description="mission steps planned")
     waypoints: list[Waypoint] = []
     decomposition: DecompositionInfo
     solver: SolverStats
-    approximated: bool = Field(False, description="a nonlinear predicate was planned on an inner polyhedral approximation")
+    approximated: bool = Field(
+        False, description="a nonlinear predicate was planned on an inner polyhedral approximation"
+    )
     notes: list[str] = []
     comparison: Comparison | None = None
     pictures: list[str] = []
@@ -206,7 +225,9 @@ def plan_mission(
         level=level,
         planned_on=planned_on,
         exact=dec.exact,
-        subformulas=[{"id": s.id, "text": s.text, "rule": s.rule, "exact": s.exact} for s in dec.subformulas],
+        subformulas=[
+            {"id": s.id, "text": s.text, "rule": s.rule, "exact": s.exact} for s in dec.subformulas
+        ],
     )
     prob = attempt.problem
     base: dict[str, Any] = dict(
@@ -227,11 +248,19 @@ def plan_mission(
         status: PlanStatus
         if attempt.status == "infeasible":
             status = "infeasible"
-            where = "the original spec" if planned_on == "original" or dec.exact else f"the level-{level} pieces"
+            where = (
+                "the original spec"
+                if planned_on == "original" or dec.exact
+                else f"the level-{level} pieces"
+            )
             message = (
                 f"no trajectory satisfies {where} on mission {m.name!r} with robustness margin {margin:g} "
                 f"within {steps} steps (MILP proven infeasible"
-                + (", on an inner approximation of a nonlinear predicate" if prob.approximated else "")
+                + (
+                    ", on an inner approximation of a nonlinear predicate"
+                    if prob.approximated
+                    else ""
+                )
                 + "); run check_feasibility to see which subformulas cannot be met"
             )
         elif attempt.status == "timeout":
@@ -284,7 +313,9 @@ def plan_mission(
     )
 
 
-def _pictures(settings: Settings, plan_id: str, m: Mission, attempt: Attempt, other: Attempt | None) -> list[str]:
+def _pictures(
+    settings: Settings, plan_id: str, m: Mission, attempt: Attempt, other: Attempt | None
+) -> list[str]:
     from stl_preflight.plan.pictures import Track, render_plan_png
 
     def track(label: str, a: Attempt) -> Track | None:
@@ -294,10 +325,25 @@ def _pictures(settings: Settings, plan_id: str, m: Mission, attempt: Attempt, ot
         return Track(label, s[:, 0], s[:, 1], a.problem.substeps)
 
     tracks = [t for t in (track("plan", attempt),) if t is not None]
-    out = [str(render_plan_png(m, tracks, picture_path(settings, f"{plan_id}"), f"{m.name}: plan {plan_id}"))]
+    out = [
+        str(
+            render_plan_png(
+                m, tracks, picture_path(settings, f"{plan_id}"), f"{m.name}: plan {plan_id}"
+            )
+        )
+    ]
     if other is not None:
-        both = [t for t in (track("decomposed", attempt), track("original", other)) if t is not None]
+        both = [
+            t for t in (track("decomposed", attempt), track("original", other)) if t is not None
+        ]
         out.append(
-            str(render_plan_png(m, both, picture_path(settings, f"{plan_id}-compare"), f"{m.name}: decomposed vs original"))
+            str(
+                render_plan_png(
+                    m,
+                    both,
+                    picture_path(settings, f"{plan_id}-compare"),
+                    f"{m.name}: decomposed vs original",
+                )
+            )
         )
     return out

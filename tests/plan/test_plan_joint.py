@@ -6,8 +6,8 @@ from stl_preflight.config import Settings
 from stl_preflight.mission.loader import load_mission
 from stl_preflight.mission.resolve import parse_for_mission
 from stl_preflight.plan.joint import joint_feasibility
-from stl_preflight.store import Store
 from stl_preflight.stl.decompose import decompose
+from stl_preflight.store import Store
 
 
 def _run(mission: str | dict, spec: dict, settings: Settings, store: Store, level: int = 1):

@@ -33,3 +33,11 @@ def field() -> object:
 @pytest.fixture
 def settings(tmp_path: Path) -> Settings:
     return Settings.for_tests(tmp_path).replace(reach_spacing_m=0.25)
+
+
+@pytest.fixture(autouse=True)
+def _fresh_result_cache() -> None:
+    """Each test starts without in-process value functions (the Store is per test anyway)."""
+    from stl_preflight.reach.cache import clear_memory
+
+    clear_memory()

@@ -89,3 +89,45 @@ def test_deadline_reason(settings: Settings) -> None:
     (piece,) = report.subformulas
     (deadline,) = [r for r in piece.reasons if r.kind == "deadline"]
     assert deadline.earliest_step is not None and 3 <= deadline.earliest_step <= 5
+
+
+def test_until_deadline_reason(settings: Settings) -> None:
+    # stay in the lane y in [4, 6] until the goal: 4 m away, so a deadline of 2 is too soon
+    report = check_feasibility({"stl_formula": "(y >= 4 & y <= 6) U[0,2] goal"}, open_field(),
+                               level=0, settings=settings, pictures="none")  # fmt: skip
+    (piece,) = report.subformulas
+    assert piece.verdict == "infeasible"
+    (deadline,) = [r for r in piece.reasons if r.kind == "deadline"]
+    assert deadline.earliest_step is not None and 3 <= deadline.earliest_step <= 5
+    assert "while keeping" in deadline.message and "while keeping" in piece.sentence
+
+
+def test_until_deadline_follows_the_lane(settings: Settings) -> None:
+    # a U-shaped lane (x <= 3, y <= 2, x >= 8): the target x >= 8 is 6 s away in a straight
+    # line (F), but along the lane 3 s down to (3, 2), 5 s across, 2 s up: 10 s (U); the
+    # suggested deadline is the first one the check accepts (a step past marginal)
+    lane = "(y <= 2 | x >= 8 | x <= 3)"
+    goal = "(x >= 8 & y >= 4 & y <= 6)"
+    f = check_feasibility({"stl_formula": f"F[0,2] {goal}"}, open_field(), level=0,
+                          settings=settings, pictures="none").subformulas[0]  # fmt: skip
+    u = check_feasibility({"stl_formula": f"{lane} U[0,2] {goal}"}, open_field(), level=0,
+                          settings=settings, pictures="none").subformulas[0]  # fmt: skip
+    (fd,) = [r for r in f.reasons if r.kind == "deadline"]
+    (ud,) = [r for r in u.reasons if r.kind == "deadline"]
+    assert fd.earliest_step is not None and 6 <= fd.earliest_step <= 7
+    assert ud.earliest_step is not None and 10 <= ud.earliest_step <= 12
+
+
+def test_until_whose_lane_misses_the_target_is_never_feasible(settings: Settings) -> None:
+    report = check_feasibility({"stl_formula": "(y >= 3) U[0,8] (x >= 9 & y <= 1)"}, open_field(),
+                               level=0, settings=settings, pictures="none")  # fmt: skip
+    (deadline,) = [r for r in report.subformulas[0].reasons if r.kind == "deadline"]
+    assert deadline.earliest_step is None and deadline.never_within_steps is not None
+
+
+def test_until_from_outside_the_lane_says_the_start_violates_it(settings: Settings) -> None:
+    report = check_feasibility({"stl_formula": "(y >= 6) U[0,20] goal"}, open_field(), level=0,
+                               settings=settings, pictures="none")  # fmt: skip
+    piece = report.subformulas[0]
+    assert piece.verdict == "infeasible"
+    assert [r.kind for r in piece.reasons] == ["start_violates"]

@@ -155,3 +155,16 @@ def test_pictures_on_request(settings: Settings, field) -> None:  # type: ignore
         {"stl_formula": "F[0,8] goal"}, field(), settings=settings, pictures="all"
     )
     assert len(report.pictures) == 1 and Path(report.pictures[0]).stat().st_size > 1000
+
+
+def test_result_cache_survives_a_restart(settings: Settings, store: Store, field) -> None:  # type: ignore[no-untyped-def]
+    from stl_preflight.reach.cache import clear_memory
+
+    spec = {"stl_formula": "F[0,8] goal"}
+    first = check_feasibility(spec, field(), settings=settings, store=store, pictures="none")
+    clear_memory()  # what a new process has: only the Store (queued writes land first)
+    again = check_feasibility(
+        spec, field(), settings=settings, store=Store(settings.db_path), pictures="none"
+    )
+    assert not first.subformulas[0].cache_hit and again.subformulas[0].cache_hit
+    assert again.subformulas[0].verdict == first.subformulas[0].verdict == "feasible"

@@ -1,0 +1,245 @@
+"""Planning benchmark: our MILP encoding vs stlpy's, HiGHS vs Gurobi, original vs levels.
+
+Run:  .venv/bin/python bench/planning.py [--time-limit 60] [--repeat 1] [--only NAME ...]
+
+Cases: stlpy's six benchmark scenarios rewritten as our missions
+(``stl_preflight.plan.scenarios``) and the bundled missions ``corridor`` and
+``half-plane`` (their ``correct`` examples). Columns, one run, same machine:
+
+* ``ours``: our encoding (``plan/``), HiGHS, two phases, objective ``max_robustness``
+  with the margin 0.05 — build + solve seconds;
+* ``stlpy+HiGHS``: stlpy's standard encoding (``GurobiMICPSolver``: a binary per
+  predicate and step, M = 1000) of the same problem (our exact ZOH matrices, the same
+  bounds, margin and objective ``max ρ``), built with gurobipy, written to MPS with
+  ``model.write`` (writing needs no licence) and solved by HiGHS — solve seconds only;
+* ``stlpy+Gurobi``: the same gurobipy model optimised, where the pip licence admits it
+  (<= 2000 variables and constraints), else ``n/a``;
+* ``levels``: our planner (objective ``min_effort``, the tool's default) on the original
+  formula as one piece vs the level 0/1/2 decompositions (the paper's table).
+
+Needs the dev extra (stlpy) and ``gurobipy`` (for the stlpy columns; without it those
+columns are skipped). Writes ``bench/results/planning.json`` and prints a table with the
+ratios. Timings on a shared machine are noisy: use ``--repeat`` and read the minimum.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from stl_preflight.mission.loader import load_mission  # noqa: E402
+from stl_preflight.mission.model import Mission  # noqa: E402
+from stl_preflight.mission.resolve import parse_for_mission  # noqa: E402
+from stl_preflight.plan import scenarios  # noqa: E402
+from stl_preflight.plan.planner import plan_pieces, planning_steps  # noqa: E402
+from stl_preflight.plan.problem import build_problem  # noqa: E402
+from stl_preflight.stl.decompose import decompose  # noqa: E402
+
+MARGIN = 0.05
+
+
+def cases() -> list[tuple[str, Mission, dict[str, Any]]]:
+    out = [(sc.name, sc.mission, sc.spec) for sc in scenarios.all_scenarios()]
+    for name in ("corridor", "half-plane"):
+        m = load_mission(name)
+        out.append((name, m, next(e.spec for e in m.examples if e.name == "correct")))
+    return out
+
+
+def best(times: list[float]) -> float:
+    return min(times) if times else math.nan
+
+
+def ours(
+    m: Mission, spec: dict[str, Any], objective: str, level: int | None, limit: float, repeat: int
+) -> dict[str, Any]:
+    parsed = parse_for_mission(spec, m)
+    if level is None:
+        pieces = [("original", parsed.formula)]
+    else:
+        pieces = [(s.id, s.formula) for s in decompose(parsed, level).subformulas]
+    times, last = [], None
+    for _ in range(repeat):
+        att = plan_pieces(
+            pieces,
+            m,
+            check=parsed.formula,
+            time_unit=parsed.time_unit,
+            objective=objective,
+            margin=MARGIN,
+            solver="highs",
+            time_limit_s=limit,
+            mip_gap=1e-4,
+        )
+        times.append(att.total_s)
+        last = att
+    assert last is not None
+    o = last.report.outcome
+    return {
+        "time_s": best(times),
+        "status": o.status,
+        "objective": o.objective,
+        "verified": last.verified,
+        "robustness": last.robustness,
+        "binaries": last.problem.model.num_binaries,
+        "variables": last.problem.model.num_cols,
+        "constraints": last.problem.model.num_rows,
+    }
+
+
+def stlpy_columns(m: Mission, spec: dict[str, Any], limit: float, repeat: int) -> dict[str, Any]:
+    try:
+        import gurobipy as gp
+        import highspy
+
+        from stl_preflight.plan.stlpy_bridge import stlpy_micp
+    except ImportError as exc:
+        return {"skipped": f"needs stlpy and gurobipy ({exc})"}
+    parsed = parse_for_mission(spec, m)
+    steps = planning_steps([parsed.formula], m, parsed.time_unit)
+    prob = build_problem(
+        [("s", parsed.formula)], m, objective="max_robustness", margin=MARGIN, steps=steps
+    )
+    x0 = prob.states(prob.model.col_lo)[0]
+    t0 = time.perf_counter()
+    solver = stlpy_micp(
+        parsed.formula,
+        prob,
+        x0,
+        time_unit=parsed.time_unit,
+        time_step_s=m.time_step_s,
+        horizon_steps=m.horizon_steps,
+    )
+    build_s = time.perf_counter() - t0
+    gm = solver.model
+    out: dict[str, Any] = {
+        "build_s": build_s,
+        "variables": gm.NumVars,
+        "constraints": gm.NumConstrs,
+        "binaries": gm.NumBinVars,
+    }
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "stlpy.mps")
+        gm.write(path)
+        times, status, obj = [], "", None
+        for _ in range(repeat):
+            h = highspy.Highs()
+            h.setOptionValue("output_flag", False)
+            h.setOptionValue("time_limit", float(limit))
+            h.setOptionValue("mip_rel_gap", 1e-4)
+            h.readModel(path)
+            t = time.perf_counter()
+            h.run()
+            times.append(time.perf_counter() - t)
+            status = h.getModelStatus().name
+            info = h.getInfo()
+            obj = info.objective_function_value if info.primal_solution_status == 2 else None
+        out["highs"] = {"time_s": best(times), "status": status, "objective": obj}
+    gm.Params.TimeLimit = float(limit)
+    try:
+        times = []
+        for _ in range(repeat):
+            gm.reset()
+            t = time.perf_counter()
+            gm.optimize()
+            times.append(time.perf_counter() - t)
+        out["gurobi"] = {
+            "time_s": best(times),
+            "status": int(gm.Status),
+            "objective": gm.ObjVal if gm.SolCount else None,
+        }
+    except gp.GurobiError as exc:
+        out["gurobi"] = {"skipped": str(exc).split(";")[0]}
+    return out
+
+
+def fmt(v: float | None) -> str:
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "n/a"
+    return f"{v:.2f}" if v < 100 else f"{v:.0f}"
+
+
+def ratio(a: float | None, b: float | None) -> str:
+    if a is None or b is None or not b or math.isnan(a) or math.isnan(b):
+        return "n/a"
+    return f"{a / b:.1f}x"
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--time-limit", type=float, default=60.0)
+    ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--no-stlpy", action="store_true")
+    ap.add_argument("--no-levels", action="store_true")
+    args = ap.parse_args(argv)
+    rows: list[dict[str, Any]] = []
+    for name, m, spec in cases():
+        if args.only and name not in args.only:
+            continue
+        print(f"… {name}", file=sys.stderr, flush=True)
+        row: dict[str, Any] = {
+            "case": name,
+            "ours": ours(m, spec, "max_robustness", None, args.time_limit, args.repeat),
+        }
+        if not args.no_stlpy:
+            row["stlpy"] = stlpy_columns(m, spec, args.time_limit, args.repeat)
+        if not args.no_levels:
+            row["levels"] = {
+                "original": ours(m, spec, "min_effort", None, args.time_limit, args.repeat)
+            }
+            for lv in (0, 1, 2):
+                row["levels"][f"L{lv}"] = ours(
+                    m, spec, "min_effort", lv, args.time_limit, args.repeat
+                )
+        rows.append(row)
+
+    head = f"{'case':16s} {'ours':>7s} {'stlpy+HiGHS':>12s} {'ratio':>7s} {'stlpy+Gurobi':>13s} {'ours/Gur':>8s} | {'orig':>6s} {'L0':>6s} {'L1':>6s} {'L2':>6s} {'orig/L1':>7s} {'orig/best':>9s}"
+    lines = [head, "-" * len(head)]
+    for r in rows:
+        o = r["ours"]["time_s"]
+        st = r.get("stlpy", {})
+        sh = st.get("highs", {}).get("time_s") if "highs" in st else None
+        sg = st.get("gurobi", {}).get("time_s") if "gurobi" in st else None
+        lv = r.get("levels", {})
+        lt = {k: v["time_s"] for k, v in lv.items()}
+        bestl = min((lt[k] for k in ("L0", "L1", "L2") if k in lt), default=None)
+        lines.append(
+            f"{r['case']:16s} {fmt(o):>7s} {fmt(sh):>12s} {ratio(sh, o):>7s} {fmt(sg):>13s} {ratio(o, sg):>8s} | "
+            f"{fmt(lt.get('original')):>6s} {fmt(lt.get('L0')):>6s} {fmt(lt.get('L1')):>6s} {fmt(lt.get('L2')):>6s} "
+            f"{ratio(lt.get('original'), lt.get('L1')):>7s} {ratio(lt.get('original'), bestl):>9s}"
+        )
+    table = "\n".join(lines)
+    print(table)
+    print(
+        "seconds; ratio = stlpy+HiGHS / ours (same objective max robustness, margin 0.05); "
+        "ours/Gur = ours / stlpy+Gurobi; levels: objective min_effort, orig/L1 = original / level-1 time"
+    )
+    out = ROOT / "bench" / "results" / "planning.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    meta = {
+        "python": platform.python_version(),
+        "machine": platform.machine(),
+        "cpus": os.cpu_count(),
+        "time_limit_s": args.time_limit,
+        "repeat": args.repeat,
+        "margin": MARGIN,
+    }
+    out.write_text(json.dumps({"meta": meta, "rows": rows, "table": table}, indent=1, default=str))
+    print(f"wrote {out}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
