@@ -11,7 +11,8 @@ A piece without a temporal operator is decided by its robustness at the start (n
 
 **Ours** = ``check_feasibility`` as shipped: witnesses, the 2-D speed-limited abstraction
 first and the 4-D grid only for pieces that read velocities, shared solves, early stop,
-compiled kernels and results cached.
+compiled kernels and results cached, and (when every piece is feasible) the joint planner
+check, which naive does not do: its share of ours' warm time is the ``joint`` column.
 
     .venv/bin/python bench/feasibility.py [--quick] [--naive-budget-s S] [--cases a,b]
 
@@ -142,6 +143,9 @@ def make_settings(data: Path, quick: bool) -> Settings:
 # --------------------------------------------------------------------------- ours
 
 
+LAST: dict[str, Any] = {}  # the last report's overall verdict and timings
+
+
 def ours(
     case: str, settings: Settings, store: Store | None, edited: bool = False
 ) -> dict[str, dict[str, Any]]:
@@ -153,6 +157,7 @@ def ours(
         store=store,
         pictures="none",
     )
+    LAST.update(verdict=report.verdict, timings=dict(report.timings))
     return {
         p.text: {"verdict": p.verdict, "method": p.method, "necessary_only": p.necessary_only}
         for p in report.subformulas
@@ -424,7 +429,7 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="CI-sized grids")
     ap.add_argument("--naive-budget-s", type=float, default=None,
                     help="stop each naive run after this many seconds and extrapolate "
-                         "(0: no limit; default 50 with --quick, else 30)")  # fmt: skip
+                         "(0: no limit; default 60 with --quick, else 30)")  # fmt: skip
     ap.add_argument("--one")
     ap.add_argument("--impl", default="ours")
     ap.add_argument("--data")
@@ -432,7 +437,7 @@ def main() -> None:
     args = ap.parse_args()
     budget = args.naive_budget_s
     if budget is None:
-        budget = 50.0 if args.quick else 30.0
+        budget = 60.0 if args.quick else 30.0
     if args.one:
         print(json.dumps(one(args.one, args.impl, Path(args.data), args.quick, budget)))
         return
@@ -445,6 +450,7 @@ def main() -> None:
                 cold(case, "naive", args.quick, budget),
             )
             w_ours, v_ours = warm_ours(case, args.quick, data)
+            w_report = dict(LAST)
             w_naive = warm_naive(case, args.quick, data, budget)
             if not (v_ours == c_ours["pieces"]):
                 raise SystemExit(
@@ -464,13 +470,14 @@ def main() -> None:
                 "warm_naive_complete": w_naive["complete"],
                 "speedup_cold": c_naive["seconds"] / c_ours["seconds"], "speedup_cold_est": c_naive["est_seconds"] / c_ours["seconds"],
                 "speedup_warm": w_naive["seconds"] / w_ours, "speedup_warm_est": w_naive["est_seconds"] / w_ours,
-                "edit_recheck_s": e, "peak_mb_ours": c_ours["maxrss_mb"], "peak_mb_naive": c_naive["maxrss_mb"],
+                "edit_recheck_s": e, "verdict_ours": w_report["verdict"],
+                "warm_ours_joint_s": w_report["timings"].get("joint_s", 0.0), "warm_ours_timings": w_report["timings"], "peak_mb_ours": c_ours["maxrss_mb"], "peak_mb_naive": c_naive["maxrss_mb"],
                 "ours": v_ours, "naive": {k: v["verdict"] for k, v in w_naive["pieces"].items()},
                 "naive_cold": {k: v["verdict"] for k, v in c_naive["pieces"].items()}, "agreement": agreement,
                 "_c_naive": c_naive, "_w_naive": w_naive,
             })  # fmt: skip
     head = (f"{'case':<11}{'pieces':>6} {'cold ours':>9} {'cold naive':>16} {'ratio':>13} {'warm ours':>9} "
-            f"{'warm naive':>16} {'ratio':>15} {'edit':>6} {'MB ours':>7} {'MB naive':>8}  verdicts")  # fmt: skip
+            f"{'warm naive':>16} {'ratio':>15} {'joint':>6} {'edit':>6} {'MB ours':>7} {'MB naive':>8}  verdict; pieces")  # fmt: skip
     print(head)
     bad = []
     for r in rows:
@@ -480,8 +487,8 @@ def main() -> None:
         bad += [(r["case"], t) for t, a in r["agreement"].items() if a == "CONTRADICTION"]
         cn, wn = r.pop("_c_naive"), r.pop("_w_naive")
         print(f"{r['case']:<11}{r['pieces']:>6} {r['cold_ours_s']:>8.2f}s {_secs(cn):>15}s {_ratio(cn, r['cold_ours_s']):>13} "
-              f"{r['warm_ours_s']:>8.3f}s {_secs(wn):>15}s {_ratio(wn, r['warm_ours_s']):>15} {r['edit_recheck_s']:>5.2f}s "
-              f"{r['peak_mb_ours']:>7.0f} {r['peak_mb_naive']:>8.0f}  "
+              f"{r['warm_ours_s']:>8.3f}s {_secs(wn):>15}s {_ratio(wn, r['warm_ours_s']):>15} {r['warm_ours_joint_s']:>5.2f}s "
+              f"{r['edit_recheck_s']:>5.2f}s {r['peak_mb_ours']:>7.0f} {r['peak_mb_naive']:>8.0f}  {r['verdict_ours']}; "
               + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))  # fmt: skip
     for r in rows:
         for text, a in r["agreement"].items():

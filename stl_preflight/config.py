@@ -41,6 +41,9 @@ class Settings:
     reach_confirm_4d: bool = False
     reach_cache: bool = True
     reach_max_blocking_candidates: int = 6
+    # joint check (check_feasibility plans the conjunction when every piece is feasible)
+    joint_check: bool = True
+    joint_time_limit_s: float = 20.0
     # planning
     plan_time_limit_s: float = 30.0
     min_robustness_margin: float = 0.05

@@ -100,7 +100,11 @@ class Store:
             ).fetchone()
         if row is None:
             recent = self.list_ids(kind, limit=5)
-            hint = f"recent {kind} ids: {', '.join(recent)}" if recent else f"no {kind} has been stored yet"
+            hint = (
+                f"recent {kind} ids: {', '.join(recent)}"
+                if recent
+                else f"no {kind} has been stored yet"
+            )
             raise NotFoundError(
                 f"no {kind} with id {record_id!r}",
                 fix=f"use an id returned by an earlier call ({hint})",
@@ -111,7 +115,9 @@ class Store:
 
     def exists(self, kind: str, record_id: str) -> bool:
         with self._connect() as db:
-            row = db.execute("SELECT 1 FROM records WHERE kind=? AND id=?", (kind, record_id)).fetchone()
+            row = db.execute(
+                "SELECT 1 FROM records WHERE kind=? AND id=?", (kind, record_id)
+            ).fetchone()
         return row is not None
 
     def list_ids(self, kind: str, limit: int = 100) -> list[str]:
@@ -122,11 +128,16 @@ class Store:
         return [r[0] for r in rows]
 
     # ------------------------------------------------------------------ telemetry
-    def add_telemetry(self, flight_id: str, samples: Sequence[dict[str, Any]], start_seq: int) -> None:
+    def add_telemetry(
+        self, flight_id: str, samples: Sequence[dict[str, Any]], start_seq: int
+    ) -> None:
         with self._connect() as db:
             db.executemany(
                 "INSERT OR REPLACE INTO telemetry(flight_id, seq, sample) VALUES (?, ?, ?)",
-                [(flight_id, start_seq + i, json.dumps(s, default=_json_default)) for i, s in enumerate(samples)],
+                [
+                    (flight_id, start_seq + i, json.dumps(s, default=_json_default))
+                    for i, s in enumerate(samples)
+                ],
             )
 
     def telemetry(self, flight_id: str) -> list[dict[str, Any]]:
@@ -139,7 +150,9 @@ class Store:
     # ------------------------------------------------------------------ cache
     def cache_get(self, namespace: str, key: str) -> bytes | None:
         with self._connect() as db:
-            row = db.execute("SELECT body FROM cache WHERE namespace=? AND key=?", (namespace, key)).fetchone()
+            row = db.execute(
+                "SELECT body FROM cache WHERE namespace=? AND key=?", (namespace, key)
+            ).fetchone()
         return None if row is None else bytes(row[0])
 
     def cache_put(self, namespace: str, key: str, body: bytes) -> None:

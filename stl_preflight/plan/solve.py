@@ -101,8 +101,8 @@ def solve_model(
     """Solve ``model`` (see the module docstring); never raises for infeasible/timeout.
 
     ``maximize_col``: the objective is "maximise this column" (the robustness variable);
-    phase 2 is then a bisection on its lower bound, one feasibility solve per step
-    (see :func:`_bisect`), instead of one optimisation.
+    phase 2 then first probes the column's upper bound with a feasibility solve
+    (see :func:`_bisect`).
     """
     t0 = time.perf_counter()
     name, notes = choose_solver(solver, model)
@@ -197,57 +197,56 @@ def _bisect(
     phases: list[SolveOutcome],
     notes: list[str],
 ) -> SolveReport:
-    """Maximise column ``col`` by bisection on its lower bound.
+    """Maximise column ``col``: probe its upper bound, then optimise.
 
     For a bottleneck objective (``max r`` with ``r`` in every predicate row) the optimum
     often equals the column's upper bound, which the encoder set to what any plan can
-    reach; feasibility MILPs are much easier for branch and bound than the optimisation.
-    So: try ``r >= hi − tol/2`` first (feasible: optimal within ``tol``); then halve
-    ``[lo, hi]`` (``lo`` = the best ``r`` found) with a feasibility solve at the
-    midpoint: feasible raises ``lo`` to the plan's ``r``, proven infeasible lowers ``hi``.
-    Stops when ``hi − lo <= tol = max(mip_gap·|hi|, 1e-4)`` (optimal within it) or when time
-    runs out (the best plan so far, ``bound = hi``).
+    reach (e.g. a goal box's half-width), and a feasibility MILP is much easier for
+    branch and bound than the optimisation. So phase 2 first asks for a plan with
+    ``r >= hi − tol`` (``tol = max(mip_gap·|hi|, 1e-4)``; the bound itself is often a
+    single point, a box's centre) within a quarter of the remaining time: a plan is
+    optimal within ``tol``. Otherwise (proven infeasible or out of time) it optimises
+    ``max r`` as usual in the time left, keeping phase 1's plan as the fallback.
     """
-    if p1.x is None:  # the caller bisects only after phase 1 found a plan
+    if p1.x is None:  # the caller probes only after phase 1 found a plan
         return SolveReport(p1, name, tuple(phases), tuple(notes))
-    best = p1
-    lo = float(p1.x[col])
     hi = float(model.col_hi[col])
-    zero = model.with_cost(np.zeros(model.num_cols))
-    cols = np.array([col], dtype=np.int64)
-    timed_out = False
     tol = max(mip_gap * abs(hi), 1e-4)
-    target = hi - 0.5 * tol  # the bound itself is often a single point (a box's centre)
-    while hi - lo > tol:
-        remaining = time_limit_s - (time.perf_counter() - t0)
-        if remaining <= 0.05:
-            timed_out = True
-            break
-        trial = zero.with_col_bounds(cols, np.array([target]), np.array([model.col_hi[col]]))
-        out = run(trial, remaining, first_solution=True)
-        phases.append(out)
-        if out.x is not None:
-            best = out
-            lo = max(lo, float(out.x[col]))
+    remaining = time_limit_s - (time.perf_counter() - t0)
+    if np.isfinite(hi) and float(p1.x[col]) < hi - tol:
+        zero = model.with_cost(np.zeros(model.num_cols))
+        cols = np.array([col], dtype=np.int64)
+        trial = zero.with_col_bounds(cols, np.array([hi - 0.5 * tol]), np.array([hi]))
+        probe = run(trial, 0.25 * remaining, first_solution=True)
+        phases.append(probe)
+        if probe.x is not None:
+            obj = float(model.cost @ probe.x + model.offset)
             say(
-                time.perf_counter() - t0, f"phase 2: plan with robustness {lo:.4g} (bound {hi:.4g})"
+                time.perf_counter() - t0,
+                f"phase 2: robustness {probe.x[col]:.4g} reaches the bound {hi:.4g}",
             )
-        elif out.status == "infeasible":
-            hi = target
-        else:
-            timed_out = True
-            break
-        target = 0.5 * (lo + hi)
-    x = best.x if best.x is not None else p1.x
-    obj = float(model.cost @ x + model.offset)
-    gap = (hi - lo) / max(abs(hi), 1e-9)
-    status = "feasible" if timed_out and gap > mip_gap else "optimal"
-    if timed_out:
-        notes.append(f"time limit reached: best robustness {lo:.4g}, bound {hi:.4g}")
-    final = _replace(
-        best, x=x, status=status, objective=obj, bound=float(model.cost[col]) * hi, gap=gap
+            final = _replace(
+                probe,
+                status="optimal",
+                objective=obj,
+                bound=float(model.cost[col]) * hi,
+                gap=(hi - float(probe.x[col])) / max(abs(hi), 1e-9),
+            )
+            return SolveReport(final, name, tuple(phases), tuple(notes))
+    remaining = time_limit_s - (time.perf_counter() - t0)
+    if remaining <= 0.05:
+        notes.append("no time left to improve the first feasible plan")
+        return SolveReport(
+            _replace(p1, status="feasible", objective=first_obj), name, tuple(phases), tuple(notes)
+        )
+    p2 = run(model, remaining)
+    phases.append(p2)
+    if p2.x is not None and (p2.objective is None or p2.objective <= first_obj + 1e-9):
+        return SolveReport(p2, name, tuple(phases), tuple(notes))
+    notes.append("phase 2 found nothing better in time; returning the first feasible plan")
+    return SolveReport(
+        _replace(p1, status="feasible", objective=first_obj), name, tuple(phases), tuple(notes)
     )
-    return SolveReport(final, name, tuple(phases), tuple(notes))
 
 
 def _replace(o: SolveOutcome, **changes: object) -> SolveOutcome:

@@ -12,11 +12,14 @@ left of the piece's unit:
 
 which increases with every chunk and never reaches ``i + 1``. MCP asks for a strictly
 increasing progress value, so a report that would not increase is dropped, and reports
-closer than ``min_interval_s`` are thinned (piece boundaries are always sent).
+closer than ``min_interval_s`` are thinned (piece boundaries are always sent; a stage
+that starts inside the unit already reached, e.g. the joint check after the re-checks,
+gets the midpoint of what is left of it).
 """
 
 from __future__ import annotations
 
+import math
 import time
 
 from stl_preflight.reach.solver import ProgressFn
@@ -60,7 +63,11 @@ class CheckProgress:
         self._emit(value, text)
 
     def _emit(self, value: float, message: str, force: bool = False) -> None:
-        if self.outer is None or value <= self._last_value:
+        if self.outer is None:
+            return
+        if force and value <= self._last_value:  # a later stage inside the same unit
+            value = (self._last_value + math.floor(self._last_value) + 1.0) / 2.0
+        if value <= self._last_value:
             return
         now = time.perf_counter()
         if not force and now - self._last_time < self.min_interval_s:

@@ -106,5 +106,16 @@ class FeasibilityReport(BaseModel):
     solves: int = 0
     grid: dict[str, Any] = Field(default_factory=dict)
     pictures: list[str] = Field(default_factory=list)
-    joint: dict[str, Any] | None = None
+    joint: dict[str, Any] | None = Field(
+        default=None,
+        description="the joint check: all pieces planned together (see conflict_ids, witness_plan_id)",
+    )
+    witness_plan_id: str | None = Field(
+        default=None,
+        description="verdict feasible: the stored plan that satisfies the original spec",
+    )
+    conflict_ids: list[str] = Field(
+        default_factory=list,
+        description="pieces each feasible alone that cannot hold together (minimal set)",
+    )
     report_id: str | None = None

@@ -140,9 +140,13 @@ class Interval:
         if not math.isfinite(self.lo) or self.lo < 0:
             raise ValueError(f"interval start must be a finite number >= 0, got {self.lo}")
         if self.hi is not None and (not math.isfinite(self.hi) or self.hi < self.lo):
-            raise ValueError(f"interval end must be finite and >= its start, got [{self.lo}, {self.hi}]")
+            raise ValueError(
+                f"interval end must be finite and >= its start, got [{self.lo}, {self.hi}]"
+            )
 
-    def to_steps(self, time_unit: TimeUnit, time_step_s: float, horizon_steps: int) -> tuple[int, int]:
+    def to_steps(
+        self, time_unit: TimeUnit, time_step_s: float, horizon_steps: int
+    ) -> tuple[int, int]:
         """The inclusive range of integer steps ``(a, b)`` this interval covers.
 
         Seconds are converted with ``time_step_s``: the steps whose time lies inside the

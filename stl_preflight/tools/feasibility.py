@@ -28,7 +28,7 @@ from stl_preflight.errors import MissionError
 from stl_preflight.mission.geometry import region_formula, set_size
 from stl_preflight.mission.lint import lint
 from stl_preflight.mission.loader import load_mission
-from stl_preflight.mission.model import Mission
+from stl_preflight.mission.model import Mission, Start
 from stl_preflight.mission.resolve import parse_for_mission
 from stl_preflight.reach.abstraction import Model, double_integrator_model, position_model
 from stl_preflight.reach.budget import check_horizon
@@ -133,12 +133,11 @@ def check_feasibility(
     timings["pictures_s"] = time.perf_counter() - t
 
     report = _assemble(m, sp, dec, x0, results, parents, diagnostics, run, picture_paths)
-    if report.verdict == "pieces_feasible":
-        joint = _joint_check(report, sp, m, dec, settings=settings, store=store)
-        if joint is not None:
-            report.joint = joint
-            if joint.get("status") == "feasible":
-                report.verdict = "feasible"
+    if report.verdict == "pieces_feasible" and settings.joint_check:
+        tracker.piece(n, "joint", "planning all pieces together (joint check)")
+        t = time.perf_counter()
+        _apply_joint(report, _joint_check(sp, m, x0, dec, settings=settings, store=store))
+        timings["joint_s"] = time.perf_counter() - t
     timings["total_s"] = time.perf_counter() - t_all
     report.timings = {k: round(v, 4) for k, v in timings.items()}
     if store is not None:
@@ -148,16 +147,81 @@ def check_feasibility(
 
 
 def _joint_check(
-    report: FeasibilityReport,
     spec: Spec,
     mission: Mission,
+    x0: Mapping[str, float],
     dec: Decomposition,
     *,
     settings: Settings,
     store: Store | None,
-) -> dict[str, Any] | None:
-    """Hook for the joint witness (planning room): a dict with ``status`` or None."""
-    return None
+) -> dict[str, Any]:
+    """Plan every piece together: the joint witness (or conflict) the per-piece BRTs cannot see.
+
+    A plan accepted by the monitor on the original spec proves ``feasible``. A proven-
+    infeasible MILP of the decomposed conjunction proves the original infeasible only when
+    every piece is exact; otherwise the exact level-0 decomposition is planned too, and only
+    its answer speaks for the original spec (``conclusive``).
+    """
+    from stl_preflight.plan.joint import joint_feasibility  # lazy: HiGHS only when needed
+
+    start = {k: float(v) for k, v in x0.items()}
+    m = mission.model_copy(update={"start": Start(**start)})
+    store = store if store is not None else Store(settings.db_path)
+    limit = settings.joint_time_limit_s
+    result = joint_feasibility(spec, m, dec, settings=settings, store=store, time_limit_s=limit)
+    out = result.model_dump()
+    out["level"] = dec.level
+    out["conclusive"] = result.status == "feasible" or (result.status == "infeasible" and dec.exact)
+    if result.status == "feasible" or dec.exact:
+        return out
+    # The decomposed conjunction is stronger than the original (conservative rewrites):
+    # its conflict or tightness proves nothing. Plan the exact level-0 pieces instead.
+    exact = decompose(spec, 0)
+    again = joint_feasibility(spec, m, exact, settings=settings, store=store, time_limit_s=limit)
+    out["exact_recheck"] = again.model_dump()
+    if again.status == "feasible":
+        out.update(status="feasible", plan_id=again.plan_id, conflict_ids=[], conclusive=True)
+        out["message"] = (
+            f"the level-{dec.level} pieces are too strong together (conservative rewrites), but the "
+            f"original spec is feasible: {again.message}"
+        )
+    elif again.status == "infeasible":
+        message = result.message
+        if result.status != "infeasible":  # name the level-d pieces of the conflicting conjuncts
+            origins = {p.origin for p in exact.subformulas if p.id in again.conflict_ids}
+            out["conflict_ids"] = [p.id for p in dec.subformulas if p.origin in origins]
+            out["minimal"] = False
+            texts = {p.id: p.text for p in dec.subformulas}
+            message = "these subformulas cannot all hold together: " + "; ".join(
+                f"{i}: {texts[i]}" for i in out["conflict_ids"]
+            )
+        out.update(status="infeasible", conclusive=True)
+        out["message"] = f"{message} (proven on the exact level-0 decomposition)"
+    else:
+        out["message"] = (
+            f"{result.message}; the exact level-0 re-check was undecided too: {again.message}"
+        )
+    return out
+
+
+def _apply_joint(report: FeasibilityReport, joint: Mapping[str, Any]) -> None:
+    """Fold the joint check into the overall verdict (only a conclusive answer changes it)."""
+    report.joint = dict(joint)
+    status = joint.get("status")
+    if status == "feasible":
+        report.verdict = "feasible"
+        report.witness_plan_id = joint.get("plan_id")
+        report.summary = f"feasible: {joint.get('message', '')}"
+    elif status == "infeasible" and joint.get("conclusive"):
+        report.verdict = "infeasible"
+        report.conflict_ids = list(joint.get("conflict_ids") or [])
+        report.infeasible_ids = list(report.conflict_ids)
+        report.summary = (
+            f"infeasible: every piece is feasible on its own, but {', '.join(report.conflict_ids)} "
+            f"cannot hold together. {joint.get('message', '')}"
+        )
+    else:
+        report.summary = f"{report.summary} Joint check: {joint.get('message', '')}".strip()
 
 
 # --------------------------------------------------------------------------- inputs

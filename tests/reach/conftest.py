@@ -32,7 +32,8 @@ def field() -> object:
 
 @pytest.fixture
 def settings(tmp_path: Path) -> Settings:
-    return Settings.for_tests(tmp_path).replace(reach_spacing_m=0.25)
+    """Per-piece verdicts only: the joint planner check has its own tests (tests/tools)."""
+    return Settings.for_tests(tmp_path).replace(reach_spacing_m=0.25, joint_check=False)
 
 
 @pytest.fixture(autouse=True)

@@ -43,8 +43,10 @@ def test_several_solves_of_one_piece_stay_inside_its_unit() -> None:
     tracker.piece(1, "s2", "checking s2")
     tracker.chunk(0.0, 5.0, "start")
     tracker.chunk(5.0, 5.0, "done")
+    tracker.piece(2, "re-check", "re-checks")
+    tracker.piece(2, "joint", "joint check")  # a second stage in the last unit still moves
     tracker.finish("verdict")
     assert all(b > a for a, b in itertools.pairwise(seen))
     first = [p for p in seen if 0.0 < p < 1.0]
     assert len(first) >= 8 and max(first) < 1.0
-    assert seen[-1] == 3.0
+    assert seen[-1] == 3.0 and 2.0 < seen[-2] < 3.0
