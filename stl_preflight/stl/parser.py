@@ -121,6 +121,39 @@ def parse_state_predicate(
     return f
 
 
+def spec_object(spec: Mapping[str, Any] | str) -> dict[str, Any]:
+    """The spec as a plain dict: objects are copied, JSON text (code fences allowed) parsed.
+
+    A text that is not a JSON object is taken as the formula itself
+    (``{"stl_formula": text}``), so a bare formula works too.
+    """
+    if isinstance(spec, Mapping):
+        return dict(spec)
+    text = _strip_fences(spec)
+    if not text.startswith(("{", "[")):
+        return {"stl_formula": text}
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise SpecError(
+            f"the spec is not valid JSON: {exc.msg}",
+            source=text,
+            position=exc.pos,
+            where="spec",
+            expected='a JSON object {"stl_formula": ..., "atomic_predicates": {...}}',
+            fix="send valid JSON (double quotes, no trailing commas)",
+            code="json",
+        ) from None
+    if not isinstance(data, dict):
+        raise SpecError(
+            f"the spec must be a JSON object, got {type(data).__name__}",
+            where="spec",
+            fix='send {"stl_formula": "...", "atomic_predicates": {...}, "time_unit": "step"}',
+            code="bad_value",
+        )
+    return data
+
+
 def parse_spec(
     spec: Mapping[str, Any] | str,
     *,
@@ -137,19 +170,7 @@ def parse_spec(
         text = _strip_fences(spec)
         if not text.startswith(("{", "[")):
             return Spec(parse_formula(text, regions=regions, state_vars=state_vars), source=text)
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise SpecError(
-                f"the spec is not valid JSON: {exc.msg}",
-                source=text,
-                position=exc.pos,
-                where="spec",
-                expected='a JSON object {"stl_formula": ..., "atomic_predicates": {...}}',
-                fix="send valid JSON (double quotes, no trailing commas)",
-                code="json",
-            ) from None
-        spec = data
+        spec = spec_object(text)
     if not isinstance(spec, Mapping):
         raise SpecError(
             f"the spec must be a JSON object, got {type(spec).__name__}",

@@ -13,7 +13,6 @@ front end publishes the same JSON schema with the same descriptions:
 
 from __future__ import annotations
 
-import json
 import re
 from collections.abc import Mapping
 from pathlib import Path
@@ -22,7 +21,8 @@ from typing import Annotated, Any
 from pydantic import Field
 
 from stl_preflight.config import Settings
-from stl_preflight.errors import PreflightError, SpecError
+from stl_preflight.errors import PreflightError
+from stl_preflight.stl.parser import spec_object
 from stl_preflight.store import Store
 
 SpecInput = Annotated[
@@ -77,36 +77,8 @@ def check_level(level: int) -> int:
 
 
 def spec_mapping(spec: Mapping[str, Any] | str) -> dict[str, Any]:
-    """The spec as a dict: objects are copied, JSON text is parsed.
-
-    A string that is not a JSON object is kept as the formula itself
-    (``{"stl_formula": text}``), so a bare formula works for quick tests.
-    """
-    if isinstance(spec, Mapping):
-        return dict(spec)
-    text = spec.strip()
-    if text.startswith("{"):
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise SpecError(
-                f"the spec is not valid JSON: {exc.msg}",
-                source=text,
-                position=exc.pos,
-                expected="a JSON object with stl_formula and atomic_predicates",
-                fix="send the spec as a JSON object (check quotes, commas and braces near the mark)",
-                where="spec",
-                code="spec_json",
-            ) from exc
-        if not isinstance(data, dict):
-            raise SpecError(
-                "the spec must be a JSON object",
-                fix='send {"stl_formula": "...", "atomic_predicates": {...}}',
-                where="spec",
-                code="spec_json",
-            )
-        return data
-    return {"stl_formula": text}
+    """The spec as a dict (see :func:`stl_preflight.stl.parser.spec_object`)."""
+    return spec_object(spec)
 
 
 def open_store(settings: Settings) -> Store:

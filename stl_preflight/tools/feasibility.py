@@ -436,7 +436,8 @@ class _Run:
 
     # ------------------------------------------------------------------ parents
     def parent_check(self, sub: Subformula, r: SubformulaResult) -> ParentCheck:
-        assert sub.parent is not None  # guarded by _needs_parent
+        if sub.parent is None:  # _needs_parent only passes pieces with a parent
+            raise ValueError(f"{sub.id} has no un-split parent to re-check")
         out = self.check_piece(sub.parent)
         conservative = [x for x in sub.rules if x not in ("conjunct", "split_always")]
         speaks = len(conservative) == 1

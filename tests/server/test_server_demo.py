@@ -33,7 +33,9 @@ async def test_demo_tells_the_whole_story_on_every_bundled_mission(tmp_path: Pat
     # the feedback prompt was rendered by the server from the stored report, with the map's reason
     assert "prompts/get explain_infeasibility(report=r-" in text
     assert "Blocked by: o2 (obstacle, box [4, 7, 6, 10], always); school" in text
-    assert "Earliest feasible deadline: at least step 10" in text  # half-plane, too soon: g1 is 9.5 m away at 1 m/s
+    assert (
+        "Earliest feasible deadline: at least step 10" in text
+    )  # half-plane, too soon: g1 is 9.5 m away at 1 m/s
     assert "Empty target" in text  # corridor, g2 is not in r1
     for story in STORIES:
         explain = (out / f"{story.mission}-3-explain_infeasibility.md").read_text()

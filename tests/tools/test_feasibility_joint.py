@@ -45,7 +45,11 @@ def test_pieces_feasible_alone_but_not_together_is_infeasible_with_minimal_ids(
 ) -> None:
     mission = load_mission("half-plane")
     report = check_feasibility(
-        _example(mission, "g3-on-the-right"), mission, settings=settings, store=store, pictures="none"
+        _example(mission, "g3-on-the-right"),
+        mission,
+        settings=settings,
+        store=store,
+        pictures="none",
     )
     assert all(s.verdict == "feasible" for s in report.subformulas)
     assert report.verdict == "infeasible"
@@ -85,7 +89,9 @@ def test_conflict_from_a_conservative_split_is_rechecked_on_the_original(
         ),
     )
     spec = {"stl_formula": "F[0,10] a & ((!a) U[0,20] b)"}
-    report = check_feasibility(spec, mission, level=1, settings=settings, store=store, pictures="none")
+    report = check_feasibility(
+        spec, mission, level=1, settings=settings, store=store, pictures="none"
+    )
     assert report.joint is not None
     assert report.joint["level"] == 1
     assert report.joint["exact_recheck"]["status"] == "feasible"
