@@ -1,6 +1,6 @@
 """Planning benchmark: our MILP encoding vs stlpy's, HiGHS vs Gurobi, original vs levels.
 
-Run:  .venv/bin/python bench/planning.py [--time-limit 60] [--repeat 1] [--only NAME ...]
+Run:  .venv/bin/python bench/planning.py [--time-limit 60] [--repeat 1] [--only|--case NAME ...]
 
 Cases: stlpy's six benchmark scenarios rewritten as our missions
 (``stl_preflight.plan.scenarios``) and the bundled missions ``corridor`` and
@@ -180,7 +180,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--repeat", type=int, default=1)
-    ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--only", "--case", dest="only", nargs="*", default=None)
     ap.add_argument("--no-stlpy", action="store_true")
     ap.add_argument("--no-levels", action="store_true")
     args = ap.parse_args(argv)

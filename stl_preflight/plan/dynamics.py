@@ -142,3 +142,45 @@ def discretise(
         input_lo=u_lo,
         input_hi=u_hi,
     )
+
+
+def reachable_box(dyn: LinearModel, start: Array, steps: int) -> tuple[Array, Array]:
+    """Per-step boxes ``lo[k] <= x[k] <= hi[k]`` (``k = 0..steps``) every plan from ``start`` obeys.
+
+    Interval propagation of ``x[k+1] = ad x[k] + bd u[k]`` over the input box, intersected
+    with the state bounds. For the ZOH double integrator the position step is exactly the
+    trapezoid ``p[k+1] − p[k] = dt (v[k] + v[k+1]) / 2`` (constant acceleration), so with
+    ``|v| <= v_max`` the position also stays within ``start ± v_max·k·dt`` — much tighter
+    early on than the workspace. These are implied bounds (no plan is cut off); they
+    shrink every big-M and let the encoder fix the literals of predicates that the bounds
+    decide. Where the start lies outside the bounds (the intersection would be empty),
+    the plain state bounds are returned from that step on.
+    """
+    lo = np.tile(dyn.state_lo, (steps + 1, 1)).astype(float)
+    hi = np.tile(dyn.state_hi, (steps + 1, 1)).astype(float)
+    start = np.asarray(start, dtype=float)
+    lo[0] = hi[0] = start
+    abs_a, abs_b = np.abs(dyn.ad), np.abs(dyn.bd)
+    u_mid = 0.5 * (dyn.input_lo + dyn.input_hi)
+    u_rad = 0.5 * (dyn.input_hi - dyn.input_lo)
+    names = dyn.state_names
+    pairs = [(i, names.index("v" + p)) for i, p in enumerate(names) if "v" + p in names]
+    trapezoid = all(
+        abs(dyn.ad[i, v] - dyn.dt_s) <= 1e-12 and abs(dyn.ad[i, i] - 1.0) <= 1e-12 for i, v in pairs
+    )
+    for k in range(steps):
+        mid = 0.5 * (lo[k] + hi[k])
+        rad = 0.5 * (hi[k] - lo[k])
+        c = dyn.ad @ mid + dyn.bd @ u_mid
+        r = abs_a @ rad + abs_b @ u_rad
+        nlo = np.maximum(c - r, dyn.state_lo)
+        nhi = np.minimum(c + r, dyn.state_hi)
+        if trapezoid:
+            for i, v in pairs:  # velocities of step k+1 are final in nlo/nhi already
+                half = 0.5 * dyn.dt_s
+                nlo[i] = max(nlo[i], lo[k, i] + half * (lo[k, v] + nlo[v]))
+                nhi[i] = min(nhi[i], hi[k, i] + half * (hi[k, v] + nhi[v]))
+        if np.any(nlo > nhi):
+            break  # unreachable bounds (start outside them): keep the plain bounds
+        lo[k + 1], hi[k + 1] = nlo, nhi
+    return lo, hi

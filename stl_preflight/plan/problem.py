@@ -39,10 +39,11 @@ from numpy.typing import NDArray
 
 from stl_preflight.errors import SpecError
 from stl_preflight.mission.model import Mission
-from stl_preflight.plan.dynamics import LinearModel, discretise
+from stl_preflight.plan.dynamics import LinearModel, discretise, reachable_box
 from stl_preflight.plan.encode import Encoder
 from stl_preflight.plan.model import INF, MilpModel, ModelBuilder
 from stl_preflight.plan.nnf import NNFBuilder, Node, robustness_bound
+from stl_preflight.plan.rbound import robustness_bounds
 from stl_preflight.stl.ast import Formula, TimeUnit
 
 Objective = Literal["min_effort", "max_robustness", "earliest"]
@@ -163,6 +164,9 @@ def build_problem(
         asm.notes.append(f"the start state is outside the vehicle's bounds in {', '.join(outside)}")
     lo[:n] = start
     hi[:n] = start
+    if not outside:  # implied per-step bounds from the start and the speed/accel limits
+        box_lo, box_hi = reachable_box(dyn, start, n_fine)
+        lo, hi = box_lo.ravel(), box_hi.ravel()
     x_index = mb.add_cols((n_fine + 1) * n, lo, hi).reshape(n_fine + 1, n)
     u_index = mb.add_cols(
         n_fine * m, np.tile(dyn.input_lo, n_fine), np.tile(dyn.input_hi, n_fine)
@@ -199,6 +203,10 @@ def build_problem(
     if objective == "max_robustness" and not switchable:
         memo: dict[int, float] = {}
         r_cap = min([robustness_bound(n, dyn.state_lo, dyn.state_hi, memo) for n in roots] + [INF])
+        step_memo: dict[int, Array] = {}
+        box = (lo.reshape(n_fine + 1, n), hi.reshape(n_fine + 1, n))
+        for node in roots:
+            r_cap = min(r_cap, float(robustness_bounds(node, *box, step_memo)[0]))
     r_hi = enc.finalize(r_col, margin, r_cap)
     if objective == "max_robustness":
         mb.set_upper(np.array([r_col]), r_hi)

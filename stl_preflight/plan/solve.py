@@ -101,8 +101,8 @@ def solve_model(
     """Solve ``model`` (see the module docstring); never raises for infeasible/timeout.
 
     ``maximize_col``: the objective is "maximise this column" (the robustness variable);
-    phase 2 then first probes the column's upper bound with a feasibility solve
-    (see :func:`_bisect`).
+    before phase 1 the column's upper bound is probed with a feasibility solve (see
+    :func:`_probe`); a plan there is feasible and optimal at once.
     """
     t0 = time.perf_counter()
     name, notes = choose_solver(solver, model)
@@ -136,8 +136,16 @@ def solve_model(
         out = run(model, time_limit_s, on_incumbent=incumbent("solve"))
         phases.append(out)
         return SolveReport(out, name, tuple(phases), tuple(notes))
+    if maximize_col is not None:
+        probed = _probe(model, maximize_col, t0, time_limit_s, mip_gap, run, say, phases)
+        if probed is not None:
+            return SolveReport(probed, name, tuple(phases), tuple(notes))
     say(0.0, f"phase 1 ({name}): looking for a feasible plan")
-    p1 = run(model.with_cost(np.zeros(model.num_cols)), time_limit_s, first_solution=True)
+    p1 = run(
+        model.with_cost(np.zeros(model.num_cols)),
+        time_limit_s - (time.perf_counter() - t0),
+        first_solution=True,
+    )
     phases.append(p1)
     if p1.x is None:
         return SolveReport(p1, name, tuple(phases), tuple(notes))
@@ -183,6 +191,56 @@ def solve_model(
     return SolveReport(final, name, tuple(phases), tuple(notes))
 
 
+def _probe(
+    model: MilpModel,
+    col: int,
+    t0: float,
+    time_limit_s: float,
+    mip_gap: float,
+    run: Callable[..., SolveOutcome],
+    say: Callable[[float, str], None],
+    phases: list[SolveOutcome],
+) -> SolveOutcome | None:
+    """Maximise column ``col`` by a feasibility solve at its upper bound, if that works.
+
+    For a bottleneck objective (``max r`` with ``r`` in every predicate row) the optimum
+    often equals the column's upper bound, which the encoder set to what any plan can
+    reach (e.g. a goal box's half-width, or the start's distance to an obstacle that must
+    always be avoided), and a feasibility MILP is much easier for branch and bound than
+    the optimisation. So before phase 1 the solver asks for a plan with
+    ``r >= hi − tol/2`` (``tol = max(mip_gap·|hi|, 1e-4)``) within a quarter of the time
+    limit: such a plan is the first feasible plan *and* optimal within ``tol``. ``None``
+    (the probe was proven infeasible or ran out of time): the caller goes on with phase 1
+    and phase 2 (:func:`_bisect`).
+    """
+    hi = float(model.col_hi[col])
+    if not np.isfinite(hi) or hi <= float(model.col_lo[col]):
+        return None
+    tol = max(mip_gap * abs(hi), 1e-4)
+    remaining = time_limit_s - (time.perf_counter() - t0)
+    zero = model.with_cost(np.zeros(model.num_cols))
+    cols = np.array([col], dtype=np.int64)
+    lo = max(hi - 0.5 * tol, float(model.col_lo[col]))
+    trial = zero.with_col_bounds(cols, np.array([lo]), np.array([hi]))
+    say(0.0, f"probing robustness {hi:.4g} (its upper bound)")
+    probe = run(trial, 0.25 * remaining, first_solution=True)
+    phases.append(probe)
+    if probe.x is None:
+        return None
+    obj = float(model.cost @ probe.x + model.offset)
+    say(
+        time.perf_counter() - t0,
+        f"robustness {probe.x[col]:.4g} reaches the bound {hi:.4g}",
+    )
+    return _replace(
+        probe,
+        status="optimal",
+        objective=obj,
+        bound=float(model.cost[col]) * hi,
+        gap=(hi - float(probe.x[col])) / max(abs(hi), 1e-9),
+    )
+
+
 def _bisect(
     model: MilpModel,
     col: int,
@@ -197,42 +255,20 @@ def _bisect(
     phases: list[SolveOutcome],
     notes: list[str],
 ) -> SolveReport:
-    """Maximise column ``col``: probe its upper bound, then optimise.
+    """Maximise column ``col`` after phase 1 (the bound probe of :func:`_probe` failed).
 
-    For a bottleneck objective (``max r`` with ``r`` in every predicate row) the optimum
-    often equals the column's upper bound, which the encoder set to what any plan can
-    reach (e.g. a goal box's half-width), and a feasibility MILP is much easier for
-    branch and bound than the optimisation. So phase 2 first asks for a plan with
-    ``r >= hi − tol`` (``tol = max(mip_gap·|hi|, 1e-4)``; the bound itself is often a
-    single point, a box's centre) within a quarter of the remaining time: a plan is
-    optimal within ``tol``. Otherwise (proven infeasible or out of time) it optimises
-    ``max r`` as usual in the time left, keeping phase 1's plan as the fallback.
+    If phase 1's plan already reaches the bound (within ``tol``) it is optimal; otherwise
+    ``max r`` is optimised in the time left, keeping phase 1's plan as the fallback.
     """
-    if p1.x is None:  # the caller probes only after phase 1 found a plan
-        return SolveReport(p1, name, tuple(phases), tuple(notes))
     hi = float(model.col_hi[col])
     tol = max(mip_gap * abs(hi), 1e-4)
-    remaining = time_limit_s - (time.perf_counter() - t0)
-    if np.isfinite(hi) and float(p1.x[col]) < hi - tol:
-        zero = model.with_cost(np.zeros(model.num_cols))
-        cols = np.array([col], dtype=np.int64)
-        trial = zero.with_col_bounds(cols, np.array([hi - 0.5 * tol]), np.array([hi]))
-        probe = run(trial, 0.25 * remaining, first_solution=True)
-        phases.append(probe)
-        if probe.x is not None:
-            obj = float(model.cost @ probe.x + model.offset)
-            say(
-                time.perf_counter() - t0,
-                f"phase 2: robustness {probe.x[col]:.4g} reaches the bound {hi:.4g}",
-            )
-            final = _replace(
-                probe,
-                status="optimal",
-                objective=obj,
-                bound=float(model.cost[col]) * hi,
-                gap=(hi - float(probe.x[col])) / max(abs(hi), 1e-9),
-            )
-            return SolveReport(final, name, tuple(phases), tuple(notes))
+    if np.isfinite(hi) and float(p1.x[col]) >= hi - tol:  # type: ignore[index]
+        return SolveReport(
+            _replace(p1, status="optimal", objective=first_obj, bound=float(model.cost[col]) * hi),
+            name,
+            tuple(phases),
+            tuple(notes),
+        )
     remaining = time_limit_s - (time.perf_counter() - t0)
     if remaining <= 0.05:
         notes.append("no time left to improve the first feasible plan")
