@@ -24,7 +24,7 @@ that do not touch keep their positive-width gap (negative values in it).
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,47 +35,29 @@ from stl_preflight.stl.ast import (
     And,
     BoolConst,
     Eventually,
-    Expr,
     Formula,
-    Neg,
     Not,
-    Num,
     Or,
     Predicate,
     Ref,
     Until,
-    Var,
 )
+from stl_preflight.stl.evaluate import predicate_margin
 
 BIG = 1.0e4
 Values = Mapping[str, np.ndarray | float]
 
 
-def _expr(e: Expr, values: Values) -> np.ndarray | float:
-    if isinstance(e, Num):
-        return float(e.value)
-    if isinstance(e, Var):
-        if e.name not in values:
-            raise SpecError(
-                f"variable {e.name!r} is not a state of this reachability model",
-                expected=f"one of {sorted(values)}",
-                fix=f"write the predicate over {', '.join(sorted(values))}",
-                where="atomic_predicates",
-            )
-        return values[e.name]
-    if isinstance(e, Neg):
-        return -_expr(e.arg, values)
-    left, right = _expr(e.left, values), _expr(e.right, values)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        if e.op == "+":
-            return left + right
-        if e.op == "-":
-            return left - right
-        if e.op == "*":
-            return left * right
-        if e.op == "/":
-            return left / right
-        return np.power(left, right)
+def _not_a_state(values: Values) -> Callable[[str], SpecError]:
+    def missing(name: str) -> SpecError:
+        return SpecError(
+            f"variable {name!r} is not a state of this reachability model",
+            expected=f"one of {sorted(values)}",
+            fix=f"write the predicate over {', '.join(sorted(values))}",
+            where="atomic_predicates",
+        )
+
+    return missing
 
 
 def rho(f: Formula, values: Values) -> np.ndarray | float:
@@ -83,13 +65,7 @@ def rho(f: Formula, values: Values) -> np.ndarray | float:
     if isinstance(f, BoolConst):
         return BIG if f.value else -BIG
     if isinstance(f, Predicate):
-        lhs, rhs = _expr(f.lhs, values), _expr(f.rhs, values)
-        if f.op in ("<=", "<"):
-            out = rhs - lhs
-        elif f.op in (">=", ">"):
-            out = lhs - rhs
-        else:
-            out = -np.abs(lhs - rhs)
+        out = predicate_margin(f, values, _not_a_state(values))
         return np.clip(np.nan_to_num(out, nan=-BIG, posinf=BIG, neginf=-BIG), -BIG, BIG)
     if isinstance(f, Ref):
         return rho(f.body, values)

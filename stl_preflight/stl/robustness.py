@@ -31,7 +31,7 @@ each step vectorised over all ``t`` (O(N·(b-a+1))).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 
 import numpy as np
 from numpy.typing import NDArray
@@ -42,19 +42,16 @@ from stl_preflight.stl.ast import (
     And,
     BoolConst,
     Eventually,
-    Expr,
     Formula,
     Interval,
-    Neg,
     Not,
-    Num,
     Or,
     Predicate,
     Ref,
     TimeUnit,
     Until,
-    Var,
 )
+from stl_preflight.stl.evaluate import predicate_margin
 
 Array = NDArray[np.float64]
 
@@ -105,45 +102,23 @@ def window_max(x: Array, a: int, b: int) -> Array:
 # --------------------------------------------------------------------------- expressions
 
 
-def _eval_expr(expr: Expr, signals: Mapping[str, Array], n: int) -> Array:
-    if isinstance(expr, Num):
-        return np.full(n, float(expr.value))
-    if isinstance(expr, Var):
-        if expr.name not in signals:
-            present = ", ".join(sorted(signals)) or "none"
-            raise SpecError(
-                f"the formula reads the variable {expr.name!r}, which the trajectory does "
-                f"not have (signals present: {present})",
-                expected="a state variable of the trajectory",
-                fix=f"write the predicate over the trajectory's variables ({present}) "
-                f"or record {expr.name!r} in the trajectory",
-                code="unknown_variable",
-            )
-        return signals[expr.name]
-    if isinstance(expr, Neg):
-        return -_eval_expr(expr.arg, signals, n)
-    left = _eval_expr(expr.left, signals, n)
-    right = _eval_expr(expr.right, signals, n)
-    if expr.op == "+":
-        return left + right
-    if expr.op == "-":
-        return left - right
-    if expr.op == "*":
-        return left * right
-    if expr.op == "/":
-        return left / right
-    return np.power(left, right)
+def _unknown_signal(signals: Mapping[str, Array]) -> Callable[[str], SpecError]:
+    def missing(name: str) -> SpecError:
+        present = ", ".join(sorted(signals)) or "none"
+        return SpecError(
+            f"the formula reads the variable {name!r}, which the trajectory does "
+            f"not have (signals present: {present})",
+            expected="a state variable of the trajectory",
+            fix=f"write the predicate over the trajectory's variables ({present}) "
+            f"or record {name!r} in the trajectory",
+            code="unknown_variable",
+        )
+
+    return missing
 
 
 def _predicate(p: Predicate, signals: Mapping[str, Array], n: int) -> Array:
-    lhs = _eval_expr(p.lhs, signals, n)
-    rhs = _eval_expr(p.rhs, signals, n)
-    if p.op in ("<=", "<"):
-        out = rhs - lhs
-    elif p.op in (">=", ">"):
-        out = lhs - rhs
-    else:
-        out = -np.abs(lhs - rhs)
+    out = predicate_margin(p, signals, _unknown_signal(signals))
     return np.asarray(np.broadcast_to(out, (n,)), dtype=np.float64)
 
 
