@@ -1,6 +1,7 @@
 """Planning benchmark: our MILP encoding vs stlpy's, HiGHS vs Gurobi, original vs levels.
 
 Run:  .venv/bin/python bench/planning.py [--time-limit 60] [--repeat 1] [--only|--case NAME ...]
+          [--no-stlpy] [--no-levels] [--levels-objective OBJ] [--stlpy-levels] [--out PATH]
 
 Cases: stlpy's six benchmark scenarios rewritten as our missions
 (``stl_preflight.plan.scenarios``) and the bundled missions ``corridor`` and
@@ -14,8 +15,15 @@ Cases: stlpy's six benchmark scenarios rewritten as our missions
   ``model.write`` (writing needs no licence) and solved by HiGHS — solve seconds only;
 * ``stlpy+Gurobi``: the same gurobipy model optimised, where the pip licence admits it
   (<= 2000 variables and constraints), else ``n/a``;
-* ``levels``: our planner (objective ``min_effort``, the tool's default) on the original
-  formula as one piece vs the level 0/1/2 decompositions (the paper's table).
+* ``levels``: our planner (objective ``min_effort``, the tool's default, or
+  ``--levels-objective``) on the original formula as one piece vs the level 0/1/2
+  decompositions (the paper's table);
+* ``stlpy levels`` (``--stlpy-levels``): the same comparison on stlpy's encoding (max
+  robustness, HiGHS), where the decomposition's effect that the paper reports comes from
+  (stlpy builds ``l U[a,b] r`` as a disjunction over switching times ``t'`` of "``l`` on
+  ``[a, t')`` and ``r`` at ``t'``", so the left side is encoded once per pair of steps:
+  O(T²) binaries; level 1 replaces it by ``G[0,b] l`` and ``F[a,b] r``). Our ``until``
+  is O(T) (:mod:`stl_preflight.plan.encode`), so the rewrite has little to remove.
 
 Needs the dev extra (stlpy) and ``gurobipy`` (for the stlpy columns; without it those
 columns are skipped). Writes ``bench/results/planning.json`` and prints a table with the
@@ -98,15 +106,15 @@ def ours(
     }
 
 
-def stlpy_columns(m: Mission, spec: dict[str, Any], limit: float, repeat: int) -> dict[str, Any]:
-    try:
-        import gurobipy as gp
-        import highspy
+def _stlpy_model(m: Mission, spec: dict[str, Any], level: int | None) -> tuple[Any, float]:
+    """stlpy's encoding of the original formula (``level=None``) or of a decomposition."""
+    from stl_preflight.plan.stlpy_bridge import stlpy_micp
+    from stl_preflight.stl.ast import And
 
-        from stl_preflight.plan.stlpy_bridge import stlpy_micp
-    except ImportError as exc:
-        return {"skipped": f"needs stlpy and gurobipy ({exc})"}
     parsed = parse_for_mission(spec, m)
+    formula = parsed.formula
+    if level is not None:
+        formula = And(tuple(s.formula for s in decompose(parsed, level).subformulas))
     steps = planning_steps([parsed.formula], m, parsed.time_unit)
     prob = build_problem(
         [("s", parsed.formula)], m, objective="max_robustness", margin=MARGIN, steps=steps
@@ -114,21 +122,20 @@ def stlpy_columns(m: Mission, spec: dict[str, Any], limit: float, repeat: int) -
     x0 = prob.states(prob.model.col_lo)[0]
     t0 = time.perf_counter()
     solver = stlpy_micp(
-        parsed.formula,
+        formula,
         prob,
         x0,
         time_unit=parsed.time_unit,
         time_step_s=m.time_step_s,
         horizon_steps=m.horizon_steps,
     )
-    build_s = time.perf_counter() - t0
-    gm = solver.model
-    out: dict[str, Any] = {
-        "build_s": build_s,
-        "variables": gm.NumVars,
-        "constraints": gm.NumConstrs,
-        "binaries": gm.NumBinVars,
-    }
+    return solver.model, time.perf_counter() - t0
+
+
+def _highs_on(gm: Any, limit: float, repeat: int) -> dict[str, Any]:
+    """Write the gurobipy model to MPS and solve it with HiGHS (best of ``repeat``)."""
+    import highspy
+
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "stlpy.mps")
         gm.write(path)
@@ -145,7 +152,24 @@ def stlpy_columns(m: Mission, spec: dict[str, Any], limit: float, repeat: int) -
             status = h.getModelStatus().name
             info = h.getInfo()
             obj = info.objective_function_value if info.primal_solution_status == 2 else None
-        out["highs"] = {"time_s": best(times), "status": status, "objective": obj}
+    return {"time_s": best(times), "status": status, "objective": obj}
+
+
+def stlpy_columns(m: Mission, spec: dict[str, Any], limit: float, repeat: int) -> dict[str, Any]:
+    try:
+        import gurobipy as gp
+        import highspy  # noqa: F401
+        import stlpy  # noqa: F401
+    except ImportError as exc:
+        return {"skipped": f"needs stlpy and gurobipy ({exc})"}
+    gm, build_s = _stlpy_model(m, spec, None)
+    out: dict[str, Any] = {
+        "build_s": build_s,
+        "variables": gm.NumVars,
+        "constraints": gm.NumConstrs,
+        "binaries": gm.NumBinVars,
+    }
+    out["highs"] = _highs_on(gm, limit, repeat)
     gm.Params.TimeLimit = float(limit)
     try:
         times = []
@@ -161,6 +185,15 @@ def stlpy_columns(m: Mission, spec: dict[str, Any], limit: float, repeat: int) -
         }
     except gp.GurobiError as exc:
         out["gurobi"] = {"skipped": str(exc).split(";")[0]}
+    return out
+
+
+def stlpy_levels(m: Mission, spec: dict[str, Any], limit: float, repeat: int) -> dict[str, Any]:
+    """stlpy's encoding (max robustness, HiGHS) of the original and of levels 0/1/2."""
+    out: dict[str, Any] = {}
+    for key, level in (("original", None), ("L0", 0), ("L1", 1), ("L2", 2)):
+        gm, _ = _stlpy_model(m, spec, level)
+        out[key] = dict(_highs_on(gm, limit, repeat), binaries=gm.NumBinVars)
     return out
 
 
@@ -183,6 +216,20 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--only", "--case", dest="only", nargs="*", default=None)
     ap.add_argument("--no-stlpy", action="store_true")
     ap.add_argument("--no-levels", action="store_true")
+    ap.add_argument(
+        "--levels-objective",
+        default="min_effort",
+        choices=("min_effort", "max_robustness", "earliest"),
+        help="objective of the levels columns (default: the tool's default, min_effort)",
+    )
+    ap.add_argument(
+        "--stlpy-levels",
+        action="store_true",
+        help="also solve stlpy's encoding of the original and of levels 0/1/2 (max robustness, HiGHS)",
+    )
+    ap.add_argument(
+        "--out", default=None, help="results JSON (default bench/results/planning.json)"
+    )
     args = ap.parse_args(argv)
     rows: list[dict[str, Any]] = []
     for name, m, spec in cases():
@@ -196,13 +243,12 @@ def main(argv: list[str] | None = None) -> int:
         if not args.no_stlpy:
             row["stlpy"] = stlpy_columns(m, spec, args.time_limit, args.repeat)
         if not args.no_levels:
-            row["levels"] = {
-                "original": ours(m, spec, "min_effort", None, args.time_limit, args.repeat)
-            }
+            obj = args.levels_objective
+            row["levels"] = {"original": ours(m, spec, obj, None, args.time_limit, args.repeat)}
             for lv in (0, 1, 2):
-                row["levels"][f"L{lv}"] = ours(
-                    m, spec, "min_effort", lv, args.time_limit, args.repeat
-                )
+                row["levels"][f"L{lv}"] = ours(m, spec, obj, lv, args.time_limit, args.repeat)
+        if args.stlpy_levels:
+            row["stlpy_levels"] = stlpy_levels(m, spec, args.time_limit, args.repeat)
         rows.append(row)
 
     head = f"{'case':16s} {'ours':>7s} {'stlpy+HiGHS':>12s} {'ratio':>7s} {'stlpy+Gurobi':>13s} {'ours/Gur':>8s} | {'orig':>6s} {'L0':>6s} {'L1':>6s} {'L2':>6s} {'orig/L1':>7s} {'orig/best':>9s}"
@@ -220,13 +266,27 @@ def main(argv: list[str] | None = None) -> int:
             f"{fmt(lt.get('original')):>6s} {fmt(lt.get('L0')):>6s} {fmt(lt.get('L1')):>6s} {fmt(lt.get('L2')):>6s} "
             f"{ratio(lt.get('original'), lt.get('L1')):>7s} {ratio(lt.get('original'), bestl):>9s}"
         )
+    if any("stlpy_levels" in r for r in rows):
+        sub = f"{'stlpy levels':16s} {'orig':>7s} {'L0':>7s} {'L1':>7s} {'L2':>7s} {'orig/L1':>8s} {'bin orig/L1':>12s}"
+        lines += ["", sub, "-" * len(sub)]
+        for r in rows:
+            sl = r.get("stlpy_levels")
+            if not sl:
+                continue
+            t = {k: v["time_s"] for k, v in sl.items()}
+            lines.append(
+                f"{r['case']:16s} {fmt(t['original']):>7s} {fmt(t['L0']):>7s} {fmt(t['L1']):>7s} "
+                f"{fmt(t['L2']):>7s} {ratio(t['original'], t['L1']):>8s} "
+                f"{sl['original']['binaries']:>5d}/{sl['L1']['binaries']:<6d}"
+            )
     table = "\n".join(lines)
     print(table)
     print(
         "seconds; ratio = stlpy+HiGHS / ours (same objective max robustness, margin 0.05); "
-        "ours/Gur = ours / stlpy+Gurobi; levels: objective min_effort, orig/L1 = original / level-1 time"
+        f"ours/Gur = ours / stlpy+Gurobi; levels: our planner, objective {args.levels_objective}, "
+        "orig/L1 = original / level-1 time; stlpy levels: stlpy's encoding, max robustness, HiGHS"
     )
-    out = ROOT / "bench" / "results" / "planning.json"
+    out = Path(args.out) if args.out else ROOT / "bench" / "results" / "planning.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     meta = {
         "python": platform.python_version(),
@@ -235,6 +295,7 @@ def main(argv: list[str] | None = None) -> int:
         "time_limit_s": args.time_limit,
         "repeat": args.repeat,
         "margin": MARGIN,
+        "levels_objective": args.levels_objective,
     }
     out.write_text(json.dumps({"meta": meta, "rows": rows, "table": table}, indent=1, default=str))
     print(f"wrote {out}", file=sys.stderr)

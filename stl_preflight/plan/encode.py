@@ -11,6 +11,9 @@ batch of times ``ts`` under a batch of literals ``lits`` (``-1``: required outri
 * ``and``: every child under the *same* literal (no new variable: conjunctions under a
   disjunction share their parent's binary);
 * ``or``: one binary ``z_j`` per child, ``Σ_j z_j >= lit`` (``>= 1`` when required);
+  a *required* ``or`` of at most four state sets, one of them a box or polygon (``r1 |
+  r2``: "stay in one of the corridors"), is encoded by its convex hull instead
+  (:mod:`.hull`: the same binaries, a tighter relaxation);
 * ``G[a,b]``: the child at every window step under the same literal (no binary);
 * ``F[a,b]``: a binary per window step, ``Σ_t' z_t' >= lit``;
 * ``l U[a,b] r``: a binary ``s_t'`` per candidate ``t'`` with ``s_t' <= L(r, t')`` and
@@ -35,6 +38,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from stl_preflight.plan.bigm import big_m, row_range
+from stl_preflight.plan.hull import HullBlock, Term, emit, hull_children, term_best
 from stl_preflight.plan.model import INF, ModelBuilder
 from stl_preflight.plan.nnf import Node
 
@@ -64,6 +68,8 @@ class Encoder:
     witnesses: list[tuple[IntArray, IntArray]] = field(default_factory=list)
     infeasible: list[str] = field(default_factory=list)
     rows_dropped: int = 0
+    hull: bool = True
+    _hulls: list[HullBlock] = field(default_factory=list)
 
     @property
     def horizon(self) -> int:
@@ -151,6 +157,12 @@ class Encoder:
                 self.enc(child, ts, lits)
             return
         if kind == "or":
+            children = hull_children(node) if self.hull and t_req.size else None
+            if children is not None:
+                self._hull_or(node, t_req, children)
+                ts, lits = c_ts, c_l
+                if ts.size == 0:
+                    return
             cols = np.stack([self.literal(c, ts, binary=True) for c in node.args], axis=1)
             self._at_least(cols, np.ones(cols.shape, dtype=bool), lits)
             return
@@ -175,6 +187,22 @@ class Encoder:
             self._release(node, ts, lits)
             return
         raise ValueError(f"unknown NNF node kind {kind!r}")
+
+    def _hull_or(self, node: Node, ts: IntArray, children: list[list[Term]]) -> None:
+        """The required ``or`` at ``ts`` by its convex hull (:mod:`.hull`; rows at finalize).
+
+        The child binaries become the children's literals at ``ts`` where they have none
+        yet (``z_j = 1`` puts the state in child ``j``'s set), so other parents share them.
+        """
+        k = len(children)
+        z = self.builder.add_cols(ts.size * k, 0.0, 1.0, binary=True).reshape(ts.size, k)
+        for j, child in enumerate(node.args):
+            arr = self._arr(self._lit, child.uid, -1, np.int64)
+            isb = self._arr(self._is_bin, child.uid, False, np.bool_)
+            free = arr[ts] < 0
+            arr[ts[free]] = z[free, j]
+            isb[ts[free]] = True
+        self._hulls.append(HullBlock(node, ts, z, children))
 
     def _at_least(self, cols: IntArray, mask: NDArray[np.bool_], lits: IntArray) -> None:
         """Rows ``Σ_j cols[i, j] (where mask) >= lit_i`` (``>= 1`` where required)."""
@@ -296,6 +324,9 @@ class Encoder:
                     r_req = min(r_req, float(best[req].min()))
                 r_any = max(r_any, float(best.max()))
             prepared.append((blk, cols, vals, mn, mx))
+        for hb in self._hulls:
+            for terms in hb.children:
+                r_any = max(r_any, term_best(terms, hb.ts, self.x_index, col_lo, col_hi))
         r_hi = min(r_cap, r_req, r_any) if r_any > -INF else r_lo
         r_hi = max(r_hi, r_lo)
         for blk, cols, vals, mn, mx in prepared:
@@ -338,4 +369,7 @@ class Encoder:
             hi = hi + np.where(cond, mk, 0.0)
             self._rows(row, col, val, rows, -INF, hi)
         self._preds.clear()
+        for hb in self._hulls:
+            emit(self.builder, hb, self.x_index, col_lo, col_hi, r_col, r_lo, r_hi)
+        self._hulls.clear()
         return r_hi

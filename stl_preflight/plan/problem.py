@@ -121,12 +121,15 @@ def build_problem(
     substeps: int = 1,
     switchable: bool = False,
     obstacles: bool = True,
+    hull: bool = True,
 ) -> PlanProblem:
     """The MILP for "all ``pieces`` hold at step 0" on ``mission``.
 
     ``steps``: mission steps to plan (default: the mission horizon); ``switchable``: each
     piece is implied by a column fixed to 1 (``switch_cols[id]``) that a caller can fix to
-    0 to drop the piece without rebuilding (the joint check's deletion filter).
+    0 to drop the piece without rebuilding (the joint check's deletion filter); ``hull``:
+    encode a required disjunction of a few boxes by its convex hull (:mod:`.hull`) rather
+    than by big-M (the same plans; only the solve time differs).
     """
     if objective not in OBJECTIVES:
         raise SpecError(
@@ -185,7 +188,7 @@ def build_problem(
         substeps=substeps,
         margin=margin,
     )
-    enc = Encoder(mb, x_index)
+    enc = Encoder(mb, x_index, hull=hull)
     roots: list[Node] = []
     if obstacles:
         roots.extend(_obstacles(mission, nnf, enc, k_steps, substeps))

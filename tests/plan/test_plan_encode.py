@@ -9,11 +9,13 @@ from stl_preflight.errors import SolverError, SpecError
 from stl_preflight.mission.model import Mission
 from stl_preflight.plan.planner import plan_pieces
 from stl_preflight.plan.problem import build_problem
+from stl_preflight.plan.solve import solve_model
 from stl_preflight.stl.ast import (
     Always,
     And,
     BinOp,
     Eventually,
+    Formula,
     Interval,
     Not,
     Num,
@@ -168,4 +170,51 @@ def test_unknown_variable_is_a_spec_error() -> None:
 def test_disjunction_of_goals() -> None:
     f = Eventually(Interval(0, 10), Or((box(8, 9, 8, 9), box(2, 3, 0, 1))))
     att = plan_pieces([("s1", f)], mission(), check=f, solver="highs", time_limit_s=30)
+    assert att.verified
+
+
+def _optimum(f: Formula, m: Mission, objective: str, hull: bool) -> tuple[float, np.ndarray]:
+    prob = build_problem([("s1", f)], m, objective=objective, margin=0.05, hull=hull)
+    rep = solve_model(
+        prob.model,
+        solver="highs",
+        time_limit_s=60,
+        mip_gap=1e-7,
+        maximize_col=prob.r_col if objective == "max_robustness" else None,
+    )
+    assert rep.outcome.status == "optimal"
+    assert rep.outcome.x is not None
+    return float(rep.outcome.objective), prob.states(rep.outcome.x)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("objective", ["max_robustness", "min_effort"])
+def test_hull_of_boxes_has_the_big_m_optimum(objective: str) -> None:
+    # an L of two corridors; the goal is reachable only through the corner
+    corridors = Or((box(0.5, 9.5, 0.5, 2.5), box(7.5, 9.5, 0.5, 9.5)))
+    f = And(
+        (
+            Always(Interval(0, 14), corridors),
+            Eventually(Interval(0, 14), box(8.0, 9.0, 7.0, 8.0)),
+        )
+    )
+    m = mission(14)
+    hull_obj, states = _optimum(f, m, objective, hull=True)
+    big_m_obj, _ = _optimum(f, m, objective, hull=False)
+    assert hull_obj == pytest.approx(big_m_obj, abs=1e-6)
+    inside = [
+        (0.5 <= x <= 9.5 and 0.5 <= y <= 2.5) or (7.5 <= x <= 9.5 and 0.5 <= y <= 9.5)
+        for x, y in states[:, :2]
+    ]
+    assert all(inside)
+
+
+def test_hull_binaries_are_shared_with_other_parents() -> None:
+    a, b = box(0.5, 3.0, 0.5, 3.0), box(2.0, 9.5, 0.5, 9.5)
+    # F[0,8] a reuses the hull's binary of the child a at each step
+    f = And((Always(Interval(0, 8), Or((a, b))), Eventually(Interval(0, 8), a)))
+    with_hull = build_problem([("s1", f)], mission(8), objective="min_effort", hull=True)
+    without = build_problem([("s1", f)], mission(8), objective="min_effort", hull=False)
+    assert with_hull.model.num_cols > without.model.num_cols  # the hull's copies of x, y
+    assert with_hull.model.num_binaries == without.model.num_binaries
+    att = plan_pieces([("s1", f)], mission(8), check=f, solver="highs", time_limit_s=30)
     assert att.verified
