@@ -47,7 +47,9 @@ class Settings:
     # planning
     plan_time_limit_s: float = 30.0
     min_robustness_margin: float = 0.05
-    solver_threads: int = 0  # 0: the solver's default
+    solver_threads: int = (
+        0  # 0: the solver's default (HiGHS races two 1-thread feasibility solves); 1: one thread
+    )
     plan_mip_gap: float = 1e-3  # relative MIP gap at which the planner stops improving
     # execution
     allow_real_vehicle: bool = False

@@ -46,6 +46,7 @@ IntArray = NDArray[np.int64]
 Array = NDArray[np.float64]
 
 _EMPTY = np.zeros(0, dtype=np.int64)
+_COUNTED = frozenset({"or", "F", "U", "R", "true", "false"})
 
 
 @dataclass
@@ -85,7 +86,15 @@ class Encoder:
         return arr
 
     def literal(self, node: Node, ts: IntArray, binary: bool) -> IntArray:
-        """The literal variables ``L(node, t)`` for each ``t`` in ``ts`` (created on demand)."""
+        """The literal variables ``L(node, t)`` for each ``t`` in ``ts`` (created on demand).
+
+        ``binary``: the caller counts the literal in a disjunction. The literal of a node
+        that is itself encoded as "a sum of binaries >= its literal" (``or``, ``F``,
+        ``U``, ``R``, ``true``, ``false``) stays continuous even then: any positive value
+        already forces one of those binaries to 1, i.e. the node to hold.
+        """
+        if node.kind in _COUNTED:
+            binary = False
         arr = self._arr(self._lit, node.uid, -1, np.int64)
         isb = self._arr(self._is_bin, node.uid, False, np.bool_)
         ut = np.unique(ts)

@@ -2,9 +2,18 @@
 
 Phase 1 solves the model with a zero objective and stops at the first feasible point
 (any feasible point is optimal for it), so a plan exists as early as possible. Phase 2
-solves the real objective within the remaining time, warm-started from phase 1; the best
-point found is returned (phase 1's if phase 2 finds nothing better in time). A model
-without binaries is an LP and is solved once.
+solves the real objective within the remaining time (``warm_start``: from phase 1's
+point); the best point found is returned (phase 1's if phase 2 finds nothing better in
+time). A model without binaries is an LP and is solved once.
+
+Feasibility solves (the robustness probe, phase 1, a model without objective such as the
+joint check's) on HiGHS race two single-thread solves of the same feasible set
+(:func:`.solve_highs.race_highs`): the plain zero objective and "use as few literals as
+possible" (cost 1 on every binary: in the one-sided encoding a literal only *adds*
+constraints, so this pulls the relaxation towards integral, least-committed points). The
+two win on different problems (``bench/planning.py``: the nudge halves the corridor and
+half-plane probes, the plain one is faster on narrow-passage); the race takes the better
+on each. ``threads=1`` (the ``solver_threads`` setting) solves one of them only.
 
 ``solver``: ``"highs"`` (default backend), ``"gurobi"`` (needs ``gurobipy`` with a full
 licence; a size-limited licence — the pip one refuses models over ~2000 variables or
@@ -14,6 +23,7 @@ constraints — or a missing package falls back to HiGHS with a note), ``"auto"`
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -129,23 +139,33 @@ def solve_model(
             name, backend = "highs", _backend("highs")
             return backend(m, time_limit_s=limit, mip_gap=mip_gap, threads=threads, **kw)
 
+    def find(m: MilpModel, limit: float, **kw: object) -> SolveOutcome:
+        """A first feasible point of the zero-objective ``m`` (or a proof that there is none)."""
+        if name == "highs" and m.num_binaries and threads != 1 and (os.cpu_count() or 1) > 1:
+            from stl_preflight.plan.solve_highs import race_highs
+
+            nudged = m.with_cost(m.integrality.astype(float))
+            return race_highs([m, nudged], time_limit_s=limit, mip_gap=mip_gap, **kw)  # type: ignore[arg-type]
+        return run(m, limit, first_solution=True, **kw)
+
     phases: list[SolveOutcome] = []
     has_cost = bool(np.any(model.cost != 0.0))
-    if model.num_binaries == 0 or not two_phase or not has_cost:
+    if model.num_binaries and not has_cost:
+        say(0.0, f"solving with {name}")
+        out = find(model, time_limit_s, on_incumbent=incumbent("solve"))
+        phases.append(out)
+        return SolveReport(out, name, tuple(phases), tuple(notes))
+    if model.num_binaries == 0 or not two_phase:
         say(0.0, f"solving with {name}")
         out = run(model, time_limit_s, on_incumbent=incumbent("solve"))
         phases.append(out)
         return SolveReport(out, name, tuple(phases), tuple(notes))
     if maximize_col is not None:
-        probed = _probe(model, maximize_col, t0, time_limit_s, mip_gap, run, say, phases)
+        probed = _probe(model, maximize_col, t0, time_limit_s, mip_gap, find, say, phases)
         if probed is not None:
             return SolveReport(probed, name, tuple(phases), tuple(notes))
     say(0.0, f"phase 1 ({name}): looking for a feasible plan")
-    p1 = run(
-        model.with_cost(np.zeros(model.num_cols)),
-        time_limit_s - (time.perf_counter() - t0),
-        first_solution=True,
-    )
+    p1 = find(model.with_cost(np.zeros(model.num_cols)), time_limit_s - (time.perf_counter() - t0))
     phases.append(p1)
     if p1.x is None:
         return SolveReport(p1, name, tuple(phases), tuple(notes))
@@ -197,7 +217,7 @@ def _probe(
     t0: float,
     time_limit_s: float,
     mip_gap: float,
-    run: Callable[..., SolveOutcome],
+    find: Callable[..., SolveOutcome],
     say: Callable[[float, str], None],
     phases: list[SolveOutcome],
 ) -> SolveOutcome | None:
@@ -223,7 +243,7 @@ def _probe(
     lo = max(hi - 0.5 * tol, float(model.col_lo[col]))
     trial = zero.with_col_bounds(cols, np.array([lo]), np.array([hi]))
     say(0.0, f"probing robustness {hi:.4g} (its upper bound)")
-    probe = run(trial, 0.25 * remaining, first_solution=True)
+    probe = find(trial, 0.25 * remaining)
     phases.append(probe)
     if probe.x is None:
         return None

@@ -3,15 +3,19 @@
 One call of :func:`solve_highs` is one MILP solve with a time limit, relative MIP gap,
 thread count, an optional warm start (a feasible point from an earlier phase) and a
 progress callback fired on every improving incumbent (``kCallbackMipImprovingSolution``).
+:func:`race_highs` runs equivalent models side by side and keeps the first answer (a
+portfolio, as commercial solvers' concurrent MIP does).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import os
+import queue
 import sys
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -68,20 +72,18 @@ _STATUS = {
 }
 
 
-def solve_highs(
+def _prepared(
     model: MilpModel,
     *,
     time_limit_s: float,
-    mip_gap: float = 1e-4,
-    threads: int = 0,
-    start: np.ndarray | None = None,
-    on_incumbent: IncumbentFn | None = None,
-    first_solution: bool = False,
-) -> SolveOutcome:
-    """Solve ``model`` with HiGHS; ``first_solution`` stops at the first feasible point."""
+    mip_gap: float,
+    threads: int,
+    start: np.ndarray | None,
+    first_solution: bool,
+) -> Any:
+    """A ``Highs`` holding ``model`` with the options set (not yet run)."""
     import highspy
 
-    t0 = time.perf_counter()
     h = _new_highs()
     h.setOptionValue("output_flag", False)
     h.setOptionValue("time_limit", float(max(time_limit_s, 0.01)))
@@ -118,22 +120,26 @@ def solve_highs(
         sol.col_value = np.asarray(start, dtype=float).tolist()
         sol.value_valid = True
         h.setSolution(sol)
-    incumbents: list[float] = []
+    return h
+
+
+def _subscribe(h: Any, model: MilpModel, t0: float, on_incumbent: IncumbentFn | None) -> None:
+    if not model.num_binaries or on_incumbent is None:
+        return
 
     def _improving(e: object) -> None:
         out = e.data_out  # type: ignore[attr-defined]
         obj = float(out.objective_function_value)
-        incumbents.append(obj)
-        if on_incumbent is not None:
-            on_incumbent(
-                obj,
-                time.perf_counter() - t0,
-                f"incumbent {obj:.6g} (gap {100 * float(out.mip_gap):.2g}%)",
-            )
+        on_incumbent(
+            obj,
+            time.perf_counter() - t0,
+            f"incumbent {obj:.6g} (gap {100 * float(out.mip_gap):.2g}%)",
+        )
 
-    if model.num_binaries:
-        h.cbMipImprovingSolution.subscribe(_improving)
-    h.run()
+    h.cbMipImprovingSolution.subscribe(_improving)
+
+
+def _outcome(h: Any, model: MilpModel, t0: float) -> SolveOutcome:
     ms = h.getModelStatus()
     info = h.getInfo()
     name = ms.name if hasattr(ms, "name") else str(ms).split(".")[-1]
@@ -160,4 +166,117 @@ def solve_highs(
         solver="highs",
         raw_status=name,
         timed_out=name in ("kTimeLimit", "kInterrupt"),
+    )
+
+
+def solve_highs(
+    model: MilpModel,
+    *,
+    time_limit_s: float,
+    mip_gap: float = 1e-4,
+    threads: int = 0,
+    start: np.ndarray | None = None,
+    on_incumbent: IncumbentFn | None = None,
+    first_solution: bool = False,
+) -> SolveOutcome:
+    """Solve ``model`` with HiGHS; ``first_solution`` stops at the first feasible point."""
+    t0 = time.perf_counter()
+    h = _prepared(
+        model,
+        time_limit_s=time_limit_s,
+        mip_gap=mip_gap,
+        threads=threads,
+        start=start,
+        first_solution=first_solution,
+    )
+    _subscribe(h, model, t0, on_incumbent)
+    h.run()
+    return _outcome(h, model, t0)
+
+
+def race_highs(
+    models: Sequence[MilpModel],
+    *,
+    time_limit_s: float,
+    mip_gap: float = 1e-4,
+    on_incumbent: IncumbentFn | None = None,
+    first_solution: bool = True,
+) -> SolveOutcome:
+    """Solve equivalent ``models`` side by side, one HiGHS thread each; the first answer wins.
+
+    The models must have the same feasible set (they may differ in their objective, e.g.
+    a feasibility problem with and without a nudge), so whichever racer first finds a
+    plan or proves infeasibility answers for all; the others are interrupted. A racer's
+    own answer that is not conclusive (time limit, error) waits for the others. Each racer
+    runs on a fresh thread with ``threads=1`` (HiGHS keeps one task scheduler per thread,
+    so the caller's own solver threads are untouched); incumbent reports are handed to
+    ``on_incumbent`` on the calling thread (an MCP progress bridge must run there).
+    """
+    import highspy
+
+    t0 = time.perf_counter()
+    hs = [
+        _prepared(
+            m,
+            time_limit_s=time_limit_s,
+            mip_gap=mip_gap,
+            threads=1,
+            start=None,
+            first_solution=first_solution,
+        )
+        for m in models
+    ]
+    events: queue.Queue[tuple[str, int, float, float, str]] = queue.Queue()
+
+    def forward(i: int) -> IncumbentFn:
+        def put(obj: float, elapsed: float, msg: str) -> None:
+            events.put(("incumbent", i, obj, elapsed, msg))
+
+        return put
+
+    for i, (h, m) in enumerate(zip(hs, models, strict=True)):
+        h.HandleUserInterrupt = True
+        if on_incumbent is not None:
+            _subscribe(h, m, t0, forward(i))
+
+    def racer(i: int) -> None:
+        try:
+            hs[i].run()
+        finally:
+            try:
+                highspy.Highs.resetThreadScheduler(False)  # as highspy's own threaded solve
+            finally:
+                events.put(("done", i, 0.0, 0.0, ""))
+
+    threads_ = [threading.Thread(target=racer, args=(i,), daemon=True) for i in range(len(hs))]
+    for th in threads_:
+        th.start()
+    outcomes: dict[int, SolveOutcome] = {}
+    winner: int | None = None
+    while len(outcomes) < len(hs):
+        kind, i, obj, elapsed, msg = events.get()
+        if kind == "incumbent":
+            if winner is None and on_incumbent is not None:
+                on_incumbent(obj, elapsed, msg)
+            continue
+        threads_[i].join()
+        outcomes[i] = _outcome(hs[i], models[i], t0)
+        if winner is None and outcomes[i].status in ("optimal", "feasible", "infeasible"):
+            winner = i
+            for j, h in enumerate(hs):
+                if j not in outcomes:
+                    h.cancelSolve()
+    for th in threads_:
+        th.join()
+    if winner is None:  # nobody conclusive: the first racer's answer (a timeout or an error)
+        winner = 0
+    out = outcomes[winner]
+    ref = models[0]  # the caller's model: its objective, not a racer's nudge
+    return dataclasses.replace(
+        out,
+        objective=float(ref.cost @ out.x + ref.offset) if out.x is not None else None,
+        bound=out.bound if winner == 0 else None,
+        gap=out.gap if winner == 0 else None,
+        time_s=time.perf_counter() - t0,
+        nodes=int(sum(o.nodes for o in outcomes.values())),
     )

@@ -1,8 +1,9 @@
 """The ``plan_mission`` tool: a verified MILP trajectory for a spec on a mission.
 
-Plans from the level-``level`` decomposition of the spec (as the SFF paper does: the
-decomposed conjunction is faster to plan and, the rules being exact or conservative,
-implies the original), re-checks the plan with the robustness monitor on the ORIGINAL
+Plans from the level-``level`` decomposition of the spec (as the SFF paper does; the
+rules being exact or conservative, a plan of the pieces satisfies the original; the paper
+found the pieces faster to plan with stlpy's encoding, whose ``until`` is quadratic in the
+horizon — with ours the original plans about as fast, see ``bench/planning.py``), re-checks the plan with the robustness monitor on the ORIGINAL
 spec and the map's obstacles, and stores only an accepted plan (``plan_id``). If the
 decomposition is infeasible but was not exact, the original spec is planned too before
 saying ``infeasible`` (a conservative rewrite can lose plans). Statuses:
@@ -267,7 +268,7 @@ def plan_mission(
             status = "timeout"
             message = (
                 f"no plan found within {time_limit_s:g} s; raise time_limit_s, or simplify the spec "
-                "(a higher decomposition level plans faster)"
+                "(each disjunction, F and U adds binary choices at every step it covers)"
             )
         else:
             status = "error"

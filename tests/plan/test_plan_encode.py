@@ -218,3 +218,13 @@ def test_hull_binaries_are_shared_with_other_parents() -> None:
     assert with_hull.model.num_binaries == without.model.num_binaries
     att = plan_pieces([("s1", f)], mission(8), check=f, solver="highs", time_limit_s=30)
     assert att.verified
+
+
+def test_eventually_of_a_disjunction_needs_no_binary_of_its_own() -> None:
+    # F[0,10](a | b): a binary for a and for b at each step; the literal of "a | b" at a
+    # step is continuous (any positive value forces a or b), so 2 per step, not 3
+    f = Eventually(Interval(0, 10), Or((box(8, 9, 8, 9), box(2, 3, 6, 7))))
+    prob = build_problem([("s1", f)], mission(), objective="min_effort")
+    assert prob.model.num_binaries <= 2 * 11
+    att = plan_pieces([("s1", f)], mission(), check=f, solver="highs", time_limit_s=30)
+    assert att.verified
