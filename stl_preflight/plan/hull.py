@@ -1,14 +1,11 @@
 """Convex-hull (Balas) encoding of a required disjunction of convex state sets.
 
 An ``or`` that must hold at step ``t`` and whose children are each a conjunction of
-linear predicates over the states of a few steps near ``t`` (a box ``x ∈ B_j``, an
-obstacle face ``a·x <= b``, a face held at both ends of a segment ``G[0,1] a·x <= b``)
-is a union of polytopes ``P_j`` in the space of those states (and of the robustness
-variable ``r``). Big-M (:mod:`.bigm`) relaxes each child separately; its LP relaxation
-is weak for boxes (the "be on one of these stones" of stlpy's stepping stones, "stay in
-corridor r1 or r2"). The extended formulation of Balas (1979) describes the convex hull
-of the union exactly: one copy ``w_j`` of the involved states (and ``r_j`` of ``r``) per
-child and
+linear predicates over the state (a box ``x ∈ B_j``, a polygon) is a union of polytopes
+``P_j`` in the space of the state and the robustness variable ``r``. Big-M
+(:mod:`.bigm`) relaxes each child's rows separately; the extended formulation of Balas
+(1979) describes the convex hull of the union exactly: one copy ``w_j`` of the involved
+states (and ``r_j`` of ``r``) per child and
 
     x = Σ_j w_j,   r = Σ_j r_j,   Σ_j z_j = 1,   z_j binary,
     lo·z_j <= w_j <= hi·z_j,   r_lo·z_j <= r_j <= r_hi·z_j,
@@ -18,8 +15,16 @@ where ``[lo, hi]`` are the states' per-step bounds (:func:`.dynamics.reachable_b
 ``[r_lo, r_hi]`` the robustness variable's (when ``r`` is fixed to the margin ``m``,
 ``r_j`` is not needed: ``A_j w_j <= (b_j − m) z_j``). With ``z_j = 1`` every other copy
 is zero, so ``x = w_j ∈ P_j``: ``z_j`` is a valid literal "child ``j`` holds at ``t``" and
-the encoder shares it with other parents. A child whose window reaches past the horizon
-keeps only its predicates inside it (as ``G`` does).
+the encoder shares it with other parents.
+
+When it is used (:func:`hull_children`) was measured with ``bench/planning.py`` (HiGHS,
+max robustness): "stay in corridor r1 or r2" / "on road rd1 or rd2" by the hull made the
+corridor probe 2.3× and the half-plane one 3× faster; the hull of an obstacle's four
+faces (single half-planes, where a tight big-M is already close to the hull), of faces
+held over a segment (``G[0,1]``) or of the ten stones of stlpy's stepping stones made
+the solves 2.7–7.4× *slower* (many more columns, no better bound). So: at most
+:data:`MAX_CHILDREN` children, each a state set at one step, one of them with two or
+more rows. The code keeps the general form (children over several step offsets).
 """
 
 from __future__ import annotations

@@ -97,12 +97,14 @@ def joint_feasibility(
     last: list[SolveReport] = []
 
     def feasible(problem: PlanProblem, on: set[str], limit: float) -> tuple[str, np.ndarray | None]:
+        """Solve with the pieces ``on`` (a switchable problem) or all of them (a plain one)."""
         nonlocal solves
-        cols = np.array([problem.switch_cols[i] for i in ids], dtype=np.int64)
-        vals = np.array([1.0 if i in on else 0.0 for i in ids])
-        model = problem.model.with_col_bounds(cols, vals, vals).with_cost(
-            np.zeros(problem.model.num_cols)
-        )
+        model = problem.model
+        if problem.switch_cols:
+            cols = np.array([problem.switch_cols[i] for i in ids], dtype=np.int64)
+            vals = np.array([1.0 if i in on else 0.0 for i in ids])
+            model = model.with_col_bounds(cols, vals, vals)
+        model = model.with_cost(np.zeros(model.num_cols))
         rep = solve_model(
             model, solver="highs", time_limit_s=max(limit, 0.05), threads=settings.solver_threads
         )
@@ -120,9 +122,10 @@ def joint_feasibility(
             **kw,
         )
 
-    # 1. a witness with the planning margin
+    # 1. a witness with the planning margin (all pieces required: the planner's own model,
+    #    which is tighter than the switchable one of the deletion filter)
     prob = build_problem(
-        pieces, m, time_unit=tu, objective="min_effort", margin=margin, steps=steps, switchable=True
+        pieces, m, time_unit=tu, objective="min_effort", margin=margin, steps=steps
     )
     status, x = feasible(prob, set(ids), left())
     if x is not None:
@@ -164,10 +167,8 @@ def joint_feasibility(
         )
 
     # 2. prove it without the margin
-    prob0 = build_problem(
-        pieces, m, time_unit=tu, objective="min_effort", margin=0.0, steps=steps, switchable=True
-    )
-    status, x = feasible(prob0, set(ids), left())
+    plain0 = build_problem(pieces, m, time_unit=tu, objective="min_effort", margin=0.0, steps=steps)
+    status, x = feasible(plain0, set(ids), left())
     if x is not None:
         return done(
             "unknown",
@@ -180,7 +181,10 @@ def joint_feasibility(
             f"the margin-free joint check did not finish in {time_limit_s:g} s ({status})",
         )
 
-    # 3. deletion filter
+    # 3. deletion filter (one switchable model: a piece is dropped by fixing its switch to 0)
+    prob0 = build_problem(
+        pieces, m, time_unit=tu, objective="min_effort", margin=0.0, steps=steps, switchable=True
+    )
     keep = list(ids)
     minimal = True
     for sid in list(ids):
