@@ -145,8 +145,13 @@ def solve_model(
             from stl_preflight.plan.solve_highs import race_highs
 
             nudged = m.with_cost(m.integrality.astype(float))
-            return race_highs([m, nudged], time_limit_s=limit, mip_gap=mip_gap, **kw)  # type: ignore[arg-type]
-        return run(m, limit, first_solution=True, **kw)
+            t_race = time.perf_counter()
+            out = race_highs([m, nudged], time_limit_s=limit, mip_gap=mip_gap, **kw)  # type: ignore[arg-type]
+            if out.status != "error":
+                return out
+            notes.append(f"the HiGHS race failed ({out.raw_status}); solved once instead")
+            limit -= time.perf_counter() - t_race
+        return run(m, max(limit, 0.05), first_solution=True, **kw)
 
     phases: list[SolveOutcome] = []
     has_cost = bool(np.any(model.cost != 0.0))

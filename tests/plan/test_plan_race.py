@@ -93,3 +93,21 @@ def test_race_leaves_the_callers_solver_threads_alone() -> None:
     assert before.status == after.status == "optimal"
     assert rep.outcome.status == "optimal"
     assert rep.outcome.objective == pytest.approx(before.objective, rel=1e-3)
+
+
+def test_a_failed_race_falls_back_to_one_solve(monkeypatch: pytest.MonkeyPatch) -> None:
+    import dataclasses
+
+    import stl_preflight.plan.solve_highs as sh
+
+    real = sh.race_highs
+
+    def broken(models, **kw):  # type: ignore[no-untyped-def]
+        return dataclasses.replace(real(models, **kw), status="error", x=None, raw_status="kNotset")
+
+    monkeypatch.setattr(sh, "race_highs", broken)
+    model = _zero(build_problem([("s", _reach(12))], _mission()).model)
+    rep = solve_model(model, solver="highs", time_limit_s=30)
+    assert rep.outcome.status in ("optimal", "feasible")
+    assert rep.outcome.x is not None and model.residual(rep.outcome.x) <= 1e-5
+    assert any("race failed" in n for n in rep.notes)
