@@ -32,6 +32,10 @@ Codes (severity):
 ``undefined-name`` (error)
     Only for a spec given as text/dict that names something that does not exist (the
     parser's ``unknown_name`` error, reported as a diagnostic).
+``temporal-precedence`` (warning)
+    ``G``/``F`` with an unparenthesised body followed by a binary operator whose right
+    side has no temporal operator: ``G[0,30] !o1 & !o2`` is ``(G[0,30] !o1) & !o2``, so
+    ``!o2`` holds at the start only (the parser's precedence, found by the parser).
 ``interval-beyond-horizon`` (warning)
     An interval ends after the mission horizon, on its own or because nested intervals
     add up (``G[0,50] F[0,20]`` needs 70 steps).
@@ -95,6 +99,7 @@ CODES = (
     "undefined-name",
     "interval-beyond-horizon",
     "empty-interval",
+    "temporal-precedence",
 )
 _POSITION = frozenset({"x", "y", "z"})
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
@@ -676,6 +681,20 @@ def lint(
 
     reaches = _temporal(ctx)
     _check_targets(ctx, reaches, flagged)
+
+    for loose in spec.loose:
+        op_t, body_t, bin_t, rest_t = loose.parts(spec.source)
+        ctx.add(
+            "temporal-precedence",
+            "warning",
+            f"{op_t} applies to {body_t} only: '{op_t} {body_t} {bin_t} {rest_t}' reads "
+            f"({op_t} {body_t}) {bin_t} {rest_t}, because {loose.temporal} binds tighter "
+            f"than {loose.op}; {rest_t} has no temporal operator of its own"
+            + (", so it is checked at the start only" if loose.op != "U" else ""),
+            (),
+            fix=f"write {op_t}({body_t} {bin_t} {rest_t}) if {op_t} should cover both, or "
+            f"({op_t} {body_t}) {bin_t} {rest_t} if it should not",
+        )
 
     used = _used_names(spec)
     for name in spec.predicate_dict():

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal, TypeAlias
 
 TimeUnit: TypeAlias = Literal["step", "s"]
@@ -312,17 +312,48 @@ def disj(args: list[Formula] | tuple[Formula, ...]) -> Formula:
 
 
 @dataclass(frozen=True)
+class LooseTemporal:
+    """``G[a,b] body ∘ right`` written without parentheses (``∘``: ``& | U -> <->``).
+
+    ``G``/``F`` bind tighter than every binary operator, so this is ``(G[a,b] body) ∘
+    right``; when ``right`` has no temporal operator it is outside the ``G`` and holds at
+    the start only — often not what the writer meant (``G[0,30] !o1 & !o2``). Positions
+    are 0-based offsets into the formula text: the operator, its body, the binary
+    operator (``op`` its canonical spelling), ``right`` and its end.
+    """
+
+    op_pos: int
+    body_pos: int
+    bin_pos: int
+    op: str
+    right_pos: int
+    end: int
+    temporal: str = "G"  # the unary operator: "G" or "F"
+
+    def parts(self, source: str) -> tuple[str, str, str, str]:
+        """``(operator, body, binary operator, right)`` as written in ``source``."""
+        return (
+            source[self.op_pos : self.body_pos].strip(),
+            source[self.body_pos : self.bin_pos].strip(),
+            source[self.bin_pos : self.right_pos].strip(),
+            source[self.right_pos : self.end].strip(),
+        )
+
+
+@dataclass(frozen=True)
 class Spec:
     """A parsed spec: the formula (names resolved into ``Ref`` nodes) and its context.
 
     ``predicates`` keeps the ``atomic_predicates`` texts as the LLM wrote them, so a
-    subformula can be handed back as a spec of its own.
+    subformula can be handed back as a spec of its own; ``loose`` lists the places where
+    the precedence of ``G``/``F`` probably surprised the writer (lint reports them).
     """
 
     formula: Formula
     predicates: tuple[tuple[str, str], ...] = ()
     time_unit: TimeUnit = "step"
     source: str = ""
+    loose: tuple[LooseTemporal, ...] = field(default=(), compare=False)
 
     def predicate_dict(self) -> dict[str, str]:
         return dict(self.predicates)

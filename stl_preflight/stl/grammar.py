@@ -32,6 +32,7 @@ from stl_preflight.stl.ast import (
     Expr,
     Formula,
     Interval,
+    LooseTemporal,
     Neg,
     Not,
     Num,
@@ -39,6 +40,7 @@ from stl_preflight.stl.ast import (
     Ref,
     Until,
     Var,
+    is_temporal_free,
 )
 from stl_preflight.stl.lexer import FUNCTIONS, Token
 from stl_preflight.stl.printer import num_text
@@ -129,7 +131,30 @@ class Names:
 
 
 class FormulaParser(ExprParser):
-    """Formula levels, intervals and name lookup on top of :class:`ExprParser`."""
+    """Formula levels, intervals and name lookup on top of :class:`ExprParser`.
+
+    ``loose`` collects every ``G``/``F`` whose unparenthesised body is followed by a
+    binary operator with a temporal-free right side (:class:`LooseTemporal`).
+    """
+
+    def __init__(self, text: str, names: Names, *, where: str) -> None:
+        super().__init__(text, names, where=where)
+        self.loose: list[LooseTemporal] = []
+        # (token index after the body, operator pos, body pos, "G" or "F")
+        self._loose_end: tuple[int, int, int, str] | None = None
+
+    def _loose_here(self) -> tuple[int, int, str] | None:
+        """``(op pos, body pos, G/F)`` if an unparenthesised ``G``/``F`` body ends here."""
+        end = self._loose_end
+        return end[1:] if end is not None and end[0] == self.i else None
+
+    def _note_loose(
+        self, at: tuple[int, int, str] | None, op: Token, right_pos: int, right: Formula
+    ) -> None:
+        if at is not None and is_temporal_free(right):
+            self.loose.append(
+                LooseTemporal(at[0], at[1], op.pos, op.value, right_pos, self.tok.pos, at[2])
+            )
 
     # ---- entry points
     def parse_top(self) -> Formula:
@@ -192,38 +217,55 @@ class FormulaParser(ExprParser):
     def iff(self) -> Formula:
         left = self.implies()
         if self.at("<->"):
-            self.take()
+            at = self._loose_here()
+            op = self.take()
+            pos = self.tok.pos
             right = self.iff()
+            self._note_loose(at, op, pos, right)
             return And((Or((Not(left), right)), Or((left, Not(right)))))
         return left
 
     def implies(self) -> Formula:
         left = self.or_()
         if self.at("->"):
-            self.take()
-            return Or((Not(left), self.implies()))
+            at = self._loose_here()
+            op = self.take()
+            pos = self.tok.pos
+            right = self.implies()
+            self._note_loose(at, op, pos, right)
+            return Or((Not(left), right))
         return left
 
     def or_(self) -> Formula:
         args = [self.and_()]
         while self.at("|"):
-            self.take()
+            at = self._loose_here()
+            op = self.take()
+            pos = self.tok.pos
             args.append(self.and_())
+            self._note_loose(at, op, pos, args[-1])
         return args[0] if len(args) == 1 else Or(tuple(args))
 
     def and_(self) -> Formula:
         args = [self.until()]
         while self.at("&"):
-            self.take()
+            at = self._loose_here()
+            op = self.take()
+            pos = self.tok.pos
             args.append(self.until())
+            self._note_loose(at, op, pos, args[-1])
         return args[0] if len(args) == 1 else And(tuple(args))
 
     def until(self) -> Formula:
         left = self.unary()
         if self.at("U"):
-            self.take()
+            at = self._loose_here()
+            op = self.take()
             interval = self.interval()
-            return Until(interval, left, self.until())
+            pos = self.tok.pos
+            right = self.until()
+            self._note_loose(at, op, pos, right)
+            return Until(interval, left, right)
         return left
 
     def unary(self) -> Formula:
@@ -234,7 +276,10 @@ class FormulaParser(ExprParser):
         if self.at("G", "F"):
             self.take()
             interval = self.interval()
+            paren, body_pos = self.at("("), self.tok.pos
             body = self.operand(tok)
+            if not paren:
+                self._loose_end = (self.i, tok.pos, body_pos, str(tok.value))
             return Always(interval, body) if tok.value == "G" else Eventually(interval, body)
         if self.at("U"):  # prefix form U[a,b](left, right)
             self.take()

@@ -63,7 +63,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from stl_preflight.errors import SpecError
-from stl_preflight.stl.ast import Formula, Spec, TimeUnit, is_temporal_free
+from stl_preflight.stl.ast import Formula, LooseTemporal, Spec, TimeUnit, is_temporal_free
 from stl_preflight.stl.grammar import FormulaParser, Names
 from stl_preflight.stl.lexer import is_name
 from stl_preflight.stl.printer import num_text
@@ -102,7 +102,7 @@ def parse_formula(
 ) -> Formula:
     """Parse one formula text; names resolve to ``predicates`` texts, then ``regions``."""
     names = Names(_predicate_texts(predicates or {}), regions, state_vars)
-    return _parse(_text(text, where), names, where)
+    return _parse(_text(text, where), names, where)[0]
 
 
 def parse_state_predicate(
@@ -169,7 +169,9 @@ def parse_spec(
     if isinstance(spec, str):
         text = _strip_fences(spec)
         if not text.startswith(("{", "[")):
-            return Spec(parse_formula(text, regions=regions, state_vars=state_vars), source=text)
+            names = Names(_predicate_texts({}), regions, state_vars)
+            formula, loose = _parse(_text(text, "stl_formula"), names, "stl_formula")
+            return Spec(formula, source=text, loose=loose)
         spec = spec_object(text)
     if not isinstance(spec, Mapping):
         raise SpecError(
@@ -200,14 +202,17 @@ def parse_spec(
     texts = _predicate_texts(raw_preds)
     time_unit = normalize_time_unit(fields.get("time_unit"))
     names = Names(texts, regions, state_vars)
-    formula = _parse(formula_text, names, "stl_formula", check_all=True)
-    return Spec(formula, tuple(texts.items()), time_unit, source=formula_text)
+    formula, loose = _parse(formula_text, names, "stl_formula", check_all=True)
+    return Spec(formula, tuple(texts.items()), time_unit, source=formula_text, loose=loose)
 
 
-def _parse(text: str, names: Names, where: str, *, check_all: bool = False) -> Formula:
+def _parse(
+    text: str, names: Names, where: str, *, check_all: bool = False
+) -> tuple[Formula, tuple[LooseTemporal, ...]]:
     """Parse ``text`` (and, with ``check_all``, every entry, used or not)."""
     try:
-        formula = FormulaParser(text, names, where=where).parse_top()
+        parser = FormulaParser(text, names, where=where)
+        formula = parser.parse_top()
         for name in names.texts if check_all else ():
             names.entry(name)
     except RecursionError:
@@ -217,7 +222,7 @@ def _parse(text: str, names: Names, where: str, *, check_all: bool = False) -> F
             fix="flatten it: write long conjunctions as a & b & c rather than nested parentheses",
             code="too_deep",
         ) from None
-    return formula
+    return formula, tuple(parser.loose)
 
 
 def normalize_time_unit(value: object) -> TimeUnit:

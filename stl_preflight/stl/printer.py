@@ -9,7 +9,8 @@ parentheses that keep it unambiguous to a reader as well as to the parser:
   and any ``U`` that is an operand: ``(a | b) & c``, ``(a U[0,5] b) & c``.
 * unary operators print tight: ``!o1``, ``G[0,10] !o1``, ``F[0,5] G[0,2] g1``; a binary
   body or a comparison under them is parenthesised: ``G[0,60](!o1 & !o2)``,
-  ``!(x >= 1)``.
+  ``!(x >= 1)``; a ``G``/``F`` with a bare body followed by an operand without temporal
+  operators is parenthesised too: ``(G[0,30] !o1) & !o2`` (see ``LooseTemporal``).
 * intervals ``[a,b]``, ``[a,b)``, ``[a,inf]``; the horizon interval ``[0,inf]`` prints as
   nothing (``G !o1``).
 * numbers in shortest form, integers without ``.0``: ``x >= 1``, ``y <= 2.5``;
@@ -39,6 +40,7 @@ from stl_preflight.stl.ast import (
     TimeUnit,
     Until,
     Var,
+    is_temporal_free,
     refs,
 )
 from stl_preflight.stl.lexer import tokenize
@@ -123,6 +125,23 @@ def _until_arg(f: Formula) -> str:
     return text if isinstance(f, (BoolConst, Ref, Not)) else f"({text})"
 
 
+def _ends_loose(f: Formula) -> bool:
+    """Printed, ``f`` ends in a ``G``/``F`` whose body has no parentheses (``!G[0,5] a``)."""
+    if isinstance(f, Not):
+        return isinstance(f.arg, (Not, Always, Eventually)) and _ends_loose(f.arg)
+    if isinstance(f, (Always, Eventually)):
+        return _is_tight(f.arg)
+    return False
+
+
+def _guard(text: str, left: Formula, right: Formula) -> str:
+    """``(G[0,5] a) & b`` rather than ``G[0,5] a & b``: the parser reads both the same,
+    but a reader (and the lint's ``temporal-precedence``) takes the bare form for a slip."""
+    if _ends_loose(left) and is_temporal_free(right) and not text.startswith("("):
+        return f"({text})"
+    return text
+
+
 def to_text(f: Formula) -> str:
     """Canonical text of ``f`` (``Ref`` prints as its name)."""
     if isinstance(f, BoolConst):
@@ -138,9 +157,14 @@ def to_text(f: Formula) -> str:
         body = _unary_operand(f.arg)
         return head + body if body.startswith("(") else f"{head} {body}"
     if isinstance(f, Until):
-        return f"{_until_arg(f.left)} U{interval_text(f.interval)} {_until_arg(f.right)}"
+        left = _guard(_until_arg(f.left), f.left, f.right)
+        return f"{left} U{interval_text(f.interval)} {_until_arg(f.right)}"
     sep = " & " if isinstance(f, And) else " | "
-    return sep.join(_chain_arg(a) for a in f.args)
+    args = f.args
+    return sep.join(
+        _guard(_chain_arg(a), a, args[i + 1]) if i + 1 < len(args) else _chain_arg(a)
+        for i, a in enumerate(args)
+    )
 
 
 # --------------------------------------------------------------------------- spec

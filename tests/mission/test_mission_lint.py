@@ -199,3 +199,15 @@ def test_velocity_targets_are_not_judged_on_the_position_grid() -> None:
     assert codes({"stl_formula": "F[0,60](vx >= 0.5) & F[0,60](g1 & vy <= -0.2)"}) == []
     (d,) = codes({"stl_formula": "F[0,60](vx >= 0.5 & vx <= 0.2)"})
     assert d.code == "empty-predicate"
+
+
+def test_temporal_precedence_names_the_slip_and_the_fix() -> None:
+    # the LLM meant "always avoid O1 and O2"; as written O2 is avoided at step 0 only
+    diags = lint({"stl_formula": "G[0,30] !O1 & !O2 & F[0,30] g1"}, "corridor")
+    (d,) = only(diags, "temporal-precedence")
+    assert d.severity == "warning"
+    assert "(G[0,30] !O1) & !O2" in d.message
+    assert "start only" in d.message
+    assert d.fix is not None and "G[0,30](!O1 & !O2)" in d.fix
+    for ok in ("G[0,30](!O1 & !O2) & F[0,30] g1", "(G[0,30] !O1) & !O2 & F[0,30] g1"):
+        assert not only(lint({"stl_formula": ok}, "corridor"), "temporal-precedence")

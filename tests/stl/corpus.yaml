@@ -206,7 +206,7 @@
 
 - id: true-false-constants
   spec: {stl_formula: "G[0,5] True & F[0,5] ⊤ & !false"}
-  text: "G[0,5] true & F[0,5] true & !false"
+  text: "G[0,5] true & (F[0,5] true) & !false"
 
 - id: until-infix
   spec:
@@ -225,7 +225,7 @@
   spec:
     stl_formula: "G[0,5] a & b"
     atomic_predicates: {a: "x <= 5", b: "y >= 5"}
-  text: "G[0,5] a & b"
+  text: "(G[0,5] a) & b"
   facts: {top: And}
 
 - id: nested-temporal

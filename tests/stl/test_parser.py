@@ -365,3 +365,22 @@ def test_any_text_gives_a_tree_or_a_spec_error_with_a_fix(parts: list[str], spac
         assert exc.position is None or 0 <= exc.position <= len(text)
         return
     assert parse_formula(to_text(got), predicates={**P, "d": "x + y"}) == got
+
+
+@pytest.mark.parametrize(
+    ("text", "parts"),
+    [
+        ("G[0,30] !o1 & !o2", [("G[0,30]", "!o1", "&", "!o2")]),
+        ("always[0,30] not o1 and not o2", [("always[0,30]", "not o1", "and", "not o2")]),
+        ("G[0,5] F[0,2] o1 | o2 & o1", [("G[0,5]", "F[0,2] o1", "|", "o2 & o1")]),
+        ("G[0,5] o1 -> o2", [("G[0,5]", "o1", "->", "o2")]),
+        ("F[0,5] o1 U[0,3] o2", [("F[0,5]", "o1", "U[0,3]", "o2")]),
+        ("G[0,30](!o1 & !o2)", []),
+        ("(G[0,30] !o1) & !o2", []),
+        ("G[0,30] !o1 & F[0,30] o2", []),  # a temporal right side: two conjuncts
+        ("!o1 & G[0,30] !o2", []),
+    ],
+)
+def test_loose_temporal_operators_are_recorded(text: str, parts: list[tuple[str, ...]]) -> None:
+    spec = parse_spec({"stl_formula": text, "atomic_predicates": {"o1": "x >= 1", "o2": "y >= 1"}})
+    assert [lt.parts(text) for lt in spec.loose] == parts

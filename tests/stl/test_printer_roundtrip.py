@@ -48,6 +48,13 @@ def test_roundtrip_random_formulas(f: Formula) -> None:
 
 
 @_SETTINGS
+@given(formulas(max_depth=4))
+def test_printed_text_has_no_loose_temporal(f: Formula) -> None:
+    # the canonical text never has the shape the lint's temporal-precedence flags
+    assert parse_spec({"stl_formula": to_text(f), "atomic_predicates": dict(P)}).loose == ()
+
+
+@_SETTINGS
 @given(state_formulas(max_depth=3, names=NAMED))
 def test_roundtrip_state_formulas(f: Formula) -> None:
     assert _reparse(f) == f
@@ -84,6 +91,8 @@ I10 = Interval(0.0, 10.0)
         (And((Or((a, b)), c)), "(o1 | g1) & left"),
         (Always(Interval(0.0, 60.0), And((Not(a), Not(b)))), "G[0,60](!o1 & !g1)"),
         (Always(I10, Not(a)), "G[0,10] !o1"),
+        (And((Always(I10, Not(a)), b)), "(G[0,10] !o1) & g1"),
+        (And((Always(I10, Not(a)), Eventually(I10, b))), "G[0,10] !o1 & F[0,10] g1"),
         (Eventually(Interval(0.0, None), b), "F g1"),
         (Eventually(Interval(2.0, None), b), "F[2,inf] g1"),
         (Eventually(Interval(0.0, 5.0, hi_open=True), b), "F[0,5) g1"),
