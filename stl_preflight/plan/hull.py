@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from stl_preflight.plan.bigm import row_range
 from stl_preflight.plan.model import INF, ModelBuilder
 from stl_preflight.plan.nnf import Node
 
@@ -111,10 +112,10 @@ def term_best(
         t = ts[ts + o <= n] + o
         if t.size == 0:
             continue
-        mn = np.zeros(t.size)
-        for i, c in p.coeffs:
-            cols = x_index[t, i]
-            mn += c * (col_lo[cols] if c >= 0 else col_hi[cols])
+        idx = np.array([i for i, _ in p.coeffs], dtype=np.int64)
+        cols = x_index[t][:, idx]
+        vals = np.broadcast_to(np.array([c for _, c in p.coeffs], dtype=float), cols.shape)
+        mn, _ = row_range(cols, vals, col_lo, col_hi)
         best = max(best, float((p.b - mn).max()))
     return best
 

@@ -122,11 +122,20 @@ def joint_feasibility(
             **kw,
         )
 
+    def build(with_margin: float, switchable: bool = False) -> PlanProblem:
+        return build_problem(
+            pieces,
+            m,
+            time_unit=tu,
+            objective="min_effort",
+            margin=with_margin,
+            steps=steps,
+            switchable=switchable,
+        )
+
     # 1. a witness with the planning margin (all pieces required: the planner's own model,
     #    which is tighter than the switchable one of the deletion filter)
-    prob = build_problem(
-        pieces, m, time_unit=tu, objective="min_effort", margin=margin, steps=steps
-    )
+    prob = build(margin)
     status, x = feasible(prob, set(ids), left())
     if x is not None:
         rho, map_rho = verify(prob, x, decomposition.original, m, tu)
@@ -167,8 +176,7 @@ def joint_feasibility(
         )
 
     # 2. prove it without the margin
-    plain0 = build_problem(pieces, m, time_unit=tu, objective="min_effort", margin=0.0, steps=steps)
-    status, x = feasible(plain0, set(ids), left())
+    status, x = feasible(build(0.0), set(ids), left())
     if x is not None:
         return done(
             "unknown",
@@ -182,9 +190,7 @@ def joint_feasibility(
         )
 
     # 3. deletion filter (one switchable model: a piece is dropped by fixing its switch to 0)
-    prob0 = build_problem(
-        pieces, m, time_unit=tu, objective="min_effort", margin=0.0, steps=steps, switchable=True
-    )
+    prob0 = build(0.0, switchable=True)
     keep = list(ids)
     minimal = True
     for sid in list(ids):

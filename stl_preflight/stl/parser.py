@@ -167,12 +167,7 @@ def parse_spec(
     used or not.
     """
     if isinstance(spec, str):
-        text = _strip_fences(spec)
-        if not text.startswith(("{", "[")):
-            names = Names(_predicate_texts({}), regions, state_vars)
-            formula, loose = _parse(_text(text, "stl_formula"), names, "stl_formula")
-            return Spec(formula, source=text, loose=loose)
-        spec = spec_object(text)
+        spec = spec_object(spec)  # a bare formula becomes {"stl_formula": text}
     if not isinstance(spec, Mapping):
         raise SpecError(
             f"the spec must be a JSON object, got {type(spec).__name__}",
