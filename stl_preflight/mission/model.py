@@ -2,7 +2,7 @@
 
 A mission is the world the STL talks about: a rectangular workspace in metres, named
 regions (boxes, convex polygons or predicate texts) with roles, hazards with time
-windows, the vehicle model with per-axis bounds, the start state, and the discrete clock
+windows, the vehicle model with its speed and acceleration bounds, the start state, and the discrete clock
 (``time_step_s`` seconds per STL step, ``horizon_steps`` steps by default).
 """
 
@@ -50,20 +50,39 @@ class Workspace(_Model):
         return self
 
 
-class Vehicle(_Model):
-    """Vehicle model and per-axis bounds.
+BoundShape = Literal["norm", "per_axis"]
 
-    ``single_integrator``: state (x, y), input (vx, vy), ``|vx|, |vy| <= max_speed``.
-    ``double_integrator``: state (x, y, vx, vy), input (ax, ay), ``|a| <= max_accel`` and
-    ``|v| <= max_speed`` per axis. ``_3d`` variants add z (and vz).
+
+class Vehicle(_Model):
+    """Vehicle model and its speed and acceleration bounds.
+
+    ``single_integrator``: state (x, y), input (vx, vy), speed bounded by ``max_speed``.
+    ``double_integrator``: state (x, y, vx, vy), input (ax, ay), acceleration bounded by
+    ``max_accel`` and speed by ``max_speed``. ``_3d`` variants add z (and vz).
+
+    ``speed_limit`` / ``accel_limit`` say what a bound limits. ``norm`` (the default):
+    the Euclidean norm of the *horizontal* vector, ``sqrt(vx² + vy²) <= max_speed``, which
+    is what drones enforce (PX4's ``MPC_XY_VEL_MAX``, the Crazyflie commander) and what a
+    person means by "1 m/s"; the vertical component of a 3-D vehicle is bounded on its own
+    by the same number. ``per_axis``: each component on its own, ``|vx|, |vy| <= max_speed``
+    (a box, so a diagonal flight may go ``sqrt(2)`` times faster).
     """
 
     model: VehicleModel = "double_integrator"
-    max_speed: float = Field(1.0, gt=0, description="per-axis speed bound, m/s")
+    max_speed: float = Field(1.0, gt=0, description="speed bound, m/s (see speed_limit)")
     max_accel: float | None = Field(
         None,
         gt=0,
-        description="per-axis acceleration bound, m/s^2 (double integrators; default 0.5)",
+        description="acceleration bound, m/s^2 (double integrators; default 0.5; see accel_limit)",
+    )
+    speed_limit: BoundShape = Field(
+        "norm",
+        description="norm (default): max_speed bounds the horizontal speed sqrt(vx^2+vy^2); "
+        "per_axis: it bounds |vx| and |vy| separately",
+    )
+    accel_limit: BoundShape = Field(
+        "norm",
+        description="norm (default): max_accel bounds sqrt(ax^2+ay^2); per_axis: |ax| and |ay| separately",
     )
     altitude_limits_m: tuple[float, float] | None = Field(
         None, description="geofence altitude band for flight [min, max] m"
