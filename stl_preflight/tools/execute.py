@@ -42,6 +42,7 @@ from stl_preflight.vehicle.gates import (
     load_plan,
     summary,
 )
+from stl_preflight.vehicle.links import parse_vehicle_uri
 from stl_preflight.vehicle.models import FlightProposal, FlightReport
 
 __all__ = [
@@ -60,6 +61,8 @@ def _offline_gates(
     plan_id: str, backend: str, uri: str | None, store: Store
 ) -> tuple[FlightPlan, list[str]]:
     check_backend(backend, uri)
+    if backend != "sim":
+        parse_vehicle_uri(backend, uri)  # allow-listed before any library or lock sees it
     plan = load_plan(plan_id, store)
     passed = [f"plan {plan_id} exists and was verified (robustness {plan.robustness})"]
     check_geofence(plan)

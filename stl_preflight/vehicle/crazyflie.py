@@ -1,4 +1,8 @@
-"""Crazyflie backend on cflib (``radio://…``, ``udp://…``; optional extra ``crazyflie``).
+"""Crazyflie backend on cflib (``radio://…``, ``udp://…``, ``usb://N``; optional extra ``crazyflie``).
+
+The uri is parsed and allow-listed by ``links.parse_vehicle_uri`` when the backend is built
+and again right before ``open_link`` (defence in depth); cflib only ever receives the
+normalised string built from the parsed parts.
 
 Sequence: open the link (TOCs and parameter values downloaded) → stop cflib's latency
 pinger (a non-daemon thread that would also take part in the UDP deadlock below) → log
@@ -50,6 +54,7 @@ from stl_preflight.vehicle.base import (
     TelemetrySample,
     Vec3,
 )
+from stl_preflight.vehicle.links import parse_vehicle_uri
 
 VAR_CONVERGED = 1e-3
 BIT_CAN_BE_ARMED, BIT_IS_ARMED, BIT_IS_FLYING = 0, 1, 4
@@ -119,6 +124,7 @@ class CrazyflieBackend:
         time_scale: float = 1.0,
         extpos: Callable[[], Vec3 | None] | None = None,
     ) -> None:
+        self.link = parse_vehicle_uri("crazyflie", uri)
         self.uri = uri
         self.frame = frame or Frame()
         self.time_scale = float(time_scale)
@@ -142,6 +148,7 @@ class CrazyflieBackend:
 
     # ------------------------------------------------------------------ link
     def connect(self, timeout_s: float) -> LinkInfo:
+        connection = parse_vehicle_uri("crazyflie", self.uri).connection  # again, before cflib
         crtp, crazyflie_cls, log_config = _cflib()
         self._worker.call(lambda: crtp.init_drivers(), 5.0, "driver init")
         connected, failed = threading.Event(), threading.Event()
@@ -156,7 +163,7 @@ class CrazyflieBackend:
         cf.connection_failed.add_callback(on_failed)
         cf.connection_lost.add_callback(lambda uri, msg: reason.append(f"connection lost: {msg}"))
         self._cf = cf
-        self._worker.call(lambda: cf.open_link(self.uri), 5.0, "open_link")
+        self._worker.call(lambda: cf.open_link(connection), 5.0, "open_link")
         deadline = time.monotonic() + timeout_s
         while not (connected.is_set() or failed.is_set()) and time.monotonic() < deadline:
             time.sleep(0.01)

@@ -1,7 +1,11 @@
 """MAVLink 2 backend on pymavlink (optional extra ``mavlink``): PX4 OFFBOARD, ArduPilot GUIDED.
 
-Connection strings are pymavlink's (``udpin:0.0.0.0:14540``, ``udpout:host:port``,
-``tcp:host:port``, ``/dev/ttyACM0``). Sequence:
+Connection strings: the allow-listed forms of ``links.py`` (``udpin:0.0.0.0:14540``,
+``udpout:host:port``, ``tcp:host:port``, ``/dev/ttyACM0,57600``, ...). The uri is parsed
+again here (defence in depth: whoever builds a ``MavlinkBackend`` gets the same check) and
+the transport class that matches the parsed kind is opened directly (``mavudp``,
+``mavtcp``, ``mavtcpin``, ``mavserial``): ``mavutil.mavlink_connection``, which executes
+programs and opens files named by its argument, is never called. Sequence:
 
 1. GCS heartbeat at 1 Hz (also tells a ``udpin`` vehicle where we are); wait for the
    vehicle's HEARTBEAT: ``autopilot`` PX4 → the OFFBOARD flow, ARDUPILOTMEGA → GUIDED.
@@ -37,6 +41,7 @@ import contextlib
 import math
 import os
 import queue
+import stat
 import threading
 import time
 from collections.abc import Callable
@@ -52,6 +57,7 @@ from stl_preflight.vehicle.base import (
     TelemetrySample,
     Vec3,
 )
+from stl_preflight.vehicle.links import VehicleLink, parse_vehicle_uri
 
 STREAM_HZ = 10.0  # setpoints per vehicle second (PX4 needs > 2 Hz)
 PRESTREAM_S = 1.2  # vehicle seconds of setpoints before OFFBOARD
@@ -71,10 +77,44 @@ def _mavutil() -> Any:
     return mavutil
 
 
+def _open(mu: Any, link: VehicleLink) -> Any:
+    """The pymavlink transport of ``link`` (never ``mavlink_connection``'s dispatcher)."""
+    ids = {"source_system": 255, "source_component": 190}
+    mu.set_dialect("ardupilotmega")
+    address = f"{link.host}:{link.port}"
+    if link.kind in ("udpin", "udpout", "udpbcast"):
+        return mu.mavudp(
+            address, input=link.kind == "udpin", broadcast=link.kind == "udpbcast", **ids
+        )
+    if link.kind == "tcp":
+        return mu.mavtcp(address, **ids)
+    if link.kind == "tcpin":
+        return mu.mavtcpin(address, **ids)
+    if link.kind != "serial":
+        raise VehicleError(f"unknown MAVLink transport {link.kind!r}", code="bad_uri")
+    device = link.connection
+    if (
+        device.startswith("/dev/")
+        and os.path.exists(device)
+        and not stat.S_ISCHR(os.stat(device).st_mode)
+    ):
+        raise VehicleError(
+            f"{device} is not a serial device (not a character device)",
+            fix="pass the autopilot's serial port, e.g. /dev/ttyACM0,57600",
+            code="bad_uri",
+        )
+    try:
+        import serial  # noqa: F401  (pyserial: mavserial imports it inside)
+    except ImportError as exc:
+        raise MissingExtraError("pyserial", "mavlink") from exc
+    return mu.mavserial(device, baud=link.baud or 115200, **ids)
+
+
 class MavlinkBackend:
     name = "mavlink"
 
     def __init__(self, uri: str, *, frame: Frame | None = None, time_scale: float = 1.0) -> None:
+        self.link = parse_vehicle_uri("mavlink", uri)
         self.uri = uri
         self.frame = frame or Frame()
         self.time_scale = float(time_scale)
@@ -101,16 +141,16 @@ class MavlinkBackend:
 
     # ------------------------------------------------------------------ link
     def connect(self, timeout_s: float) -> LinkInfo:
+        link = parse_vehicle_uri("mavlink", self.uri)  # again, right before the library sees it
         mu = self._mu = _mavutil()
         M = mu.mavlink
         try:
-            self._conn = mu.mavlink_connection(
-                self.uri, source_system=255, source_component=190, dialect="ardupilotmega"
-            )
+            self._conn = _open(mu, link)
         except (OSError, ValueError) as exc:
             raise VehicleError(
-                f"cannot open MAVLink connection {self.uri!r}: {exc}",
-                fix="use a pymavlink connection string, e.g. udpin:0.0.0.0:14540 or tcp:127.0.0.1:5760",
+                f"cannot open MAVLink connection {link.connection!r}: {exc}",
+                fix="check that the vehicle or simulator is reachable there (e.g. udpin:0.0.0.0:14540 "
+                "or tcp:127.0.0.1:5760)",
                 code="connect_failed",
             ) from exc
         self._spawn(self._reader, "mav-rx")
