@@ -37,6 +37,7 @@ from stl_preflight.store import Store
 from stl_preflight.tools.common import Level, MissionRef, SpecInput
 from stl_preflight.tools.decompose import DecomposeResult
 from stl_preflight.tools.missions import MissionDescription, MissionList
+from stl_preflight.vehicle.flights import mark_interrupted
 
 log = logging.getLogger("stl_preflight.server")
 
@@ -505,6 +506,7 @@ def build_server(settings: Settings | None = None) -> MCPServer:
     """The stl-preflight MCP server over ``settings`` (data folder, budgets, vehicle policy)."""
     settings = settings or Settings()
     store = Store(settings.db_path)
+    mark_interrupted(store)  # flights an earlier process left in the air (vehicle/flights.py)
     server: MCPServer = MCPServer(
         name="stl-preflight",
         title="STL preflight",

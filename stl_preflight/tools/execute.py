@@ -31,10 +31,10 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 from stl_preflight.config import Settings
-from stl_preflight.errors import NotFoundError, VehicleError
+from stl_preflight.errors import VehicleError
 from stl_preflight.store import Store
 from stl_preflight.vehicle.base import FlightPlan
-from stl_preflight.vehicle.flights import MANAGER
+from stl_preflight.vehicle.flights import MANAGER, interrupt_if_orphaned
 from stl_preflight.vehicle.gates import (
     check_backend,
     check_geofence,
@@ -75,7 +75,11 @@ def _offline_gates(
 def check_flight_gates(
     plan_id: str, backend: str = "sim", uri: str | None = None, *, settings: Settings, store: Store
 ) -> FlightProposal:
-    """Gates 1-2 and the confirmation text; raises on refusal. Opens no link."""
+    """Gates 1-2 and the confirmation text; raises on refusal. Opens no link.
+
+    The proposal carries the loaded, gated plan (``proposal.plan``, not serialised), so
+    the flight that follows flies exactly what was checked and shown, read once.
+    """
     plan, passed = _offline_gates(plan_id, backend, uri, store)
     text, speed, area = summary(plan, backend, uri)
     if backend != "sim":
@@ -84,7 +88,7 @@ def check_flight_gates(
             if settings.allow_real_vehicle
             else "; real vehicles are refused on this server."
         )
-    return FlightProposal(
+    proposal = FlightProposal(
         plan_id=plan_id,
         backend=backend,
         uri=uri,
@@ -94,6 +98,8 @@ def check_flight_gates(
         max_speed_mps=speed,
         area=area,
     )
+    proposal._plan = plan
+    return proposal
 
 
 def execute_on_drone(
@@ -116,7 +122,9 @@ def execute_on_drone(
             fix="show this summary to the person, and only if they agree call execute_on_drone again with confirm=true",
             code="not_confirmed",
         )
-    plan = load_plan(plan_id, store)
+    plan = proposal.plan
+    if plan is None:  # check_flight_gates always attaches it
+        raise VehicleError(f"plan {plan_id!r} was not loaded by the gates", code="bad_plan")
     flight = MANAGER.prepare(
         plan, backend, uri, settings=settings, store=store, disturbance=disturbance
     )
@@ -140,29 +148,52 @@ def execute_on_drone(
     return flight.live_report()
 
 
+def _stored_report(flight_id: str, store: Store) -> FlightReport:
+    """The report of a flight this process is not flying (interrupted if orphaned)."""
+    interrupted = interrupt_if_orphaned(store, flight_id)  # NotFoundError if unknown
+    if interrupted is not None:
+        return interrupted
+    record = store.get("flight", flight_id)
+    report = FlightReport.model_validate(record["report"])
+    if report.status == "in_progress":
+        owner = record.get("owner") or {}
+        report.message = (
+            f"in progress on another server process (pid {owner.get('pid', '?')}) that shares "
+            "this data folder; its live state and abort_flight are available there. "
+            + report.message
+        )
+    return report
+
+
 def flight_status(flight_id: str, *, settings: Settings, store: Store) -> FlightReport:
     """The live report of a flight in progress, or the stored report of a finished one."""
     flight = MANAGER.get(flight_id)
     if flight is not None:
         return flight.live_report()
-    record = store.get("flight", flight_id)
-    return FlightReport.model_validate(record["report"])
+    return _stored_report(flight_id, store)
 
 
 def abort_flight(flight_id: str, *, settings: Settings, store: Store) -> FlightReport:
     """Land now (or stop the motors if not yet airborne); returns the report once landed."""
     flight = MANAGER.abort(flight_id)
     if flight is None:
-        if store.exists("flight", flight_id):
-            report = FlightReport.model_validate(store.get("flight", flight_id)["report"])
+        report = _stored_report(flight_id, store)
+        if report.status == "interrupted":
+            report.message = (
+                "nothing to abort from this server: the flight was interrupted. " + report.message
+            )
+        elif report.status == "in_progress":
+            raise VehicleError(
+                f"flight {flight_id} is flown by another server process on this data folder, "
+                "which alone can command its vehicle; nothing was aborted",
+                fix="call abort_flight on the server that started the flight (or land the "
+                "vehicle with its own ground station)",
+                code="flight_elsewhere",
+            )
+        else:
             report.message = (
                 f"flight already finished ({report.status}); nothing to abort. " + report.message
             )
-            return report
-        raise NotFoundError(
-            f"no flight with id {flight_id!r}",
-            fix="use a flight_id returned by execute_on_drone",
-            code="unknown_flight",
-        )
+        return report
     flight.done.wait(min(settings.flight_wait_max_s, 30.0))
     return flight.live_report()

@@ -12,11 +12,28 @@ The worker polls telemetry every ``POLL_S``, stores it in batches, feeds the wat
 flying). Whatever goes wrong inside the worker, its last act is to land the vehicle and
 record the flight as ``failed`` with the reason: that is why its top level catches every
 exception (a silent thread death would leave a vehicle in the air).
+
+**One flight per plan and per vehicle link.** ``prepare`` takes the store's locks
+``plan:<plan_id>`` and, for a real link, ``link:<key>`` (``links.VehicleLink.key``: the
+physical link, whatever spelling of the uri) for the new flight id, all or nothing, in one
+SQLite transaction — so they exclude across threads and server processes. The worker
+releases them after the flight record is final (landed, aborted or failed); a refused
+``prepare`` releases them at once; a process that dies holding them loses them to the next
+taker (``Store.acquire_locks``). The built-in sim has no link lock: each sim flight has
+its own simulated vehicle.
+
+**Interrupted flights.** A flight record carries its ``owner`` (pid, host, process start
+time). At start-up (``mark_interrupted``, called by the server) and whenever
+``flight_status``/``abort_flight`` meet an ``in_progress`` record that no live process
+owns, the flight becomes ``interrupted``: the report says when the last telemetry was
+stored, where the vehicle was, and what its own failsafe is expected to do
+(``FAILSAFE``), since nothing on this host commands it any more.
 """
 
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
 from collections.abc import Callable, Mapping
@@ -25,7 +42,7 @@ from typing import Any
 
 from stl_preflight.config import Settings
 from stl_preflight.errors import PreflightError, VehicleError
-from stl_preflight.store import Store, new_id
+from stl_preflight.store import Store, new_id, owner_alive, owner_info
 from stl_preflight.vehicle.base import (
     FlightPlan,
     Frame,
@@ -34,12 +51,24 @@ from stl_preflight.vehicle.base import (
     VehicleBackend,
     geofence_for,
 )
+from stl_preflight.vehicle.links import parse_vehicle_uri
 from stl_preflight.vehicle.models import FlightReport, FlightStatus, TelemetrySummary
 from stl_preflight.vehicle.watchdog import Watchdog
 
 log = logging.getLogger(__name__)
 POLL_S = 0.02
 ProgressFn = Callable[[float, float | None, str], None]
+FAILSAFE = {
+    "sim": "nothing: the built-in simulator ran inside the server process and stopped with it",
+    "mavlink": "the autopilot no longer receives setpoints or ground-station heartbeats: PX4 "
+    "leaves OFFBOARD after COM_OF_LOSS_T and flies its offboard-loss failsafe (COM_OBL_RC_ACT: "
+    "hold, return or land, as configured); ArduPilot in GUIDED holds at the last target until "
+    "its GCS failsafe (FS_GCS_ENABLE, if enabled) returns or lands it. Check the vehicle and "
+    "land it from a ground station if it is still in the air",
+    "crazyflie": "the Crazyflie's high-level commander finishes its last go_to and hovers "
+    "there (the stock firmware does not land when the radio link is lost); land it with "
+    "cfclient, or cut its power, if it is still in the air",
+}
 
 
 def make_backend(
@@ -49,9 +78,9 @@ def make_backend(
     if name == "sim":
         from stl_preflight.vehicle.sim import Disturbance, SimBackend
 
-        return SimBackend(
-            time_scale=settings.sim_time_scale, disturbance=Disturbance.from_mapping(disturbance)
-        )
+        # sim_time_scale <= 0 means "as fast as possible" (config, --sim-time-scale): unpaced
+        scale = settings.sim_time_scale if settings.sim_time_scale > 0 else math.inf
+        return SimBackend(time_scale=scale, disturbance=Disturbance.from_mapping(disturbance))
     if disturbance:
         raise VehicleError(
             f"a disturbance can only be injected into the sim backend, not {name!r}",
@@ -142,7 +171,30 @@ class FlightManager:
         store: Store,
         disturbance: Mapping[str, Any] | None = None,
     ) -> Flight:
-        """Connect and run the link gates; raises ``VehicleError`` (link closed, nothing moved)."""
+        """Lock, connect and run the link gates; raises ``VehicleError`` (nothing moved).
+
+        On refusal the link is closed and the plan/link locks are released.
+        """
+        flight_id = new_id("flight")
+        held = store.acquire_locks(lock_names(plan.plan_id, backend_name, uri), flight_id)
+        if held:
+            raise _in_use(plan.plan_id, held)
+        try:
+            return self._connect(plan, backend_name, uri, flight_id, settings, store, disturbance)
+        except BaseException:
+            store.release_locks(flight_id)
+            raise
+
+    def _connect(
+        self,
+        plan: FlightPlan,
+        backend_name: str,
+        uri: str | None,
+        flight_id: str,
+        settings: Settings,
+        store: Store,
+        disturbance: Mapping[str, Any] | None,
+    ) -> Flight:
         backend = make_backend(backend_name, uri, settings, disturbance)
         try:
             link = backend.connect(settings.link_timeout_s)
@@ -175,7 +227,7 @@ class FlightManager:
             backend.close()
             raise
         flight = Flight(
-            flight_id=new_id("flight"),
+            flight_id=flight_id,
             plan=plan,
             backend_name=backend_name,
             uri=uri,
@@ -208,6 +260,94 @@ class FlightManager:
 
 
 MANAGER = FlightManager()
+
+
+def lock_names(plan_id: str, backend_name: str, uri: str | None) -> list[str]:
+    """The locks a flight holds: its plan, and the physical link of a real backend."""
+    names = [f"plan:{plan_id}"]
+    if backend_name != "sim":
+        names.append("link:" + parse_vehicle_uri(backend_name, uri).key)
+    return names
+
+
+def _in_use(plan_id: str, held: Mapping[str, str]) -> VehicleError:
+    parts = [
+        f"plan {plan_id!r} is already flying as flight {holder}"
+        if name.startswith("plan:")
+        else f"the vehicle link {name.removeprefix('link:')} is in use by flight {holder}"
+        for name, holder in held.items()
+    ]
+    holder = next(iter(held.values()))
+    return VehicleError(
+        "; ".join(parts) + " (one flight per plan and per vehicle link at a time); nothing was "
+        "sent to the vehicle",
+        fix=f"wait until flight {holder} has landed (flight_status) or stop it with "
+        f"abort_flight('{holder}'), then call execute_on_drone again",
+        code="flight_in_progress",
+    )
+
+
+# --------------------------------------------------------------------------- interruptions
+def mark_interrupted(store: Store) -> list[str]:
+    """Start-up: every ``in_progress`` flight no live process owns becomes ``interrupted``."""
+    return [
+        fid
+        for fid in store.ids_where("flight", "status", "in_progress")
+        if interrupt_if_orphaned(store, fid) is not None
+    ]
+
+
+def interrupt_if_orphaned(store: Store, flight_id: str) -> FlightReport | None:
+    """Mark ``flight_id`` interrupted if it is in progress and its process is gone.
+
+    Returns the interrupted report, or None (not in progress, flown by this process, or
+    by another process that still runs).
+    """
+    if MANAGER.get(flight_id) is not None:
+        return None
+    record = store.get("flight", flight_id)
+    owner = record.get("owner")
+    if record.get("status") != "in_progress" or (isinstance(owner, Mapping) and owner_alive(owner)):
+        return None
+    report = FlightReport.model_validate(record["report"])
+    backend = str(record.get("backend", report.backend))
+    failsafe = FAILSAFE.get(backend, "unknown: check the vehicle")
+    last = store.last_telemetry(flight_id)
+    pid = owner.get("pid") if isinstance(owner, Mapping) else None
+    who = "the server process that flew it" + (f" (pid {pid})" if pid is not None else "")
+    if last is None:
+        seen = "no telemetry had been stored"
+        when = None
+    else:
+        wall = last.get("wall_time_s")
+        when = float(wall) if isinstance(wall, int | float) else None
+        stamp = (
+            "at an unknown time"
+            if when is None
+            else time.strftime("at %Y-%m-%d %H:%M:%S UTC", time.gmtime(when))
+        )
+        seen = (
+            f"last telemetry {stamp} (vehicle time {float(last['vehicle_time_s']):.2f} s), "
+            f"position ({float(last['x']):.2f}, {float(last['y']):.2f}, {float(last['z']):.2f}) m"
+        )
+        report.telemetry.final_position = [float(last["x"]), float(last["y"]), float(last["z"])]
+        report.telemetry.samples = len(store.telemetry(flight_id))
+    report.status = "interrupted"
+    report.failsafe = failsafe
+    report.last_telemetry_time = when
+    report.message = (
+        f"interrupted: {who} stopped before the vehicle landed; {seen}. Nothing on this server "
+        f"commands the vehicle any more. Expected now: {failsafe}."
+    )
+    report.events.append(f"interrupted: found in progress by pid {owner_info()['pid']}")
+    store.put(
+        "flight",
+        {**record, "status": "interrupted", "report": report.model_dump(mode="json")},
+        flight_id,
+    )
+    store.release_locks(flight_id)
+    log.warning("flight %s %s", flight_id, report.message)
+    return report
 
 
 # --------------------------------------------------------------------------- the worker
@@ -284,7 +424,12 @@ def _run(f: Flight) -> None:
                 b.emergency_stop()
     finally:
         b.close()
-    _finish(f, status)
+    try:
+        _finish(f, status)
+    finally:
+        if not f.done.is_set():  # _finish itself failed: still free the plan and the link
+            f.store.release_locks(f.flight_id)
+            f.done.set()
 
 
 class _Aborted(Exception):
@@ -320,7 +465,8 @@ def _drain(f: Flight, watchdog: Watchdog) -> None:
             f.progress = max(0.0, min(1.0, (new[-1].vehicle_time_s - f.t0) / f.plan.duration_s))
         seq = f.seq
         f.seq += len(new)
-    f.store.add_telemetry(f.flight_id, [smp.to_dict() for smp in new], seq)
+    now = time.time()
+    f.store.add_telemetry(f.flight_id, [{**smp.to_dict(), "wall_time_s": now} for smp in new], seq)
 
 
 def _forward(f: Flight, watchdog: Watchdog) -> None:
@@ -397,6 +543,7 @@ def _finish(f: Flight, status: FlightStatus) -> None:
     f.status = status
     f.report = report
     _save(f)
+    f.store.release_locks(f.flight_id)
     f.done.set()
 
 
@@ -410,6 +557,7 @@ def _save(f: Flight) -> None:
             "uri": f.uri,
             "status": report.status,
             "t0_vehicle_s": f.t0,
+            "owner": owner_info(),
             "report": report.model_dump(mode="json"),
         },
         f.flight_id,

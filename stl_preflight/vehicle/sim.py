@@ -103,7 +103,8 @@ class SimBackend:
         disturbance: Disturbance | None = None,
         start: Vec3 | None = None,
     ) -> None:
-        self.time_scale = max(float(time_scale), 0.1)
+        # <= 0 or inf: unpaced ("as fast as possible", Settings.sim_time_scale)
+        self.time_scale = float(time_scale) if time_scale > 0 else math.inf
         self.disturbance = disturbance or Disturbance()
         self._rng = np.random.default_rng(self.disturbance.seed)
         self._lock = threading.Lock()
@@ -242,8 +243,8 @@ class SimBackend:
                     self._step()
                 sim_elapsed = self.t - sim0
             lag = sim_elapsed / self.time_scale - (time.monotonic() - wall0)
-            if lag > 0:
-                time.sleep(lag)
+            # unpaced (lag < 0 always): sleep(0) still hands the GIL to the flight worker
+            time.sleep(max(lag, 0.0))
 
     def _step(self) -> None:
         v = self._plan.mission.vehicle if self._plan is not None else None
