@@ -20,7 +20,7 @@ string ``"Infinity"``, ``"-Infinity"`` or ``"NaN"`` (``float()`` reads it back),
 bare ``Infinity`` token; what ``get`` returns is what a JSON reader of the record sees.
 
 **Signed records.** Every record is stored with ``sig = HMAC-SHA256(key, kind NUL id NUL
-body)`` over its canonical JSON text (sorted keys, no spaces, UTF-8). The 32-byte key lives
+body)`` over its canonical JSON text (sorted keys, no spaces, ASCII with escapes). The 32-byte key lives
 in the data folder (``KEY_FILE``, created with mode 0600 on first use, by exactly one
 process: ``O_EXCL``). Reads of the kinds in ``SIGNED_KINDS`` — plans, which decide what a
 vehicle flies — check the signature; an edited row, a row moved to another id and an
@@ -176,7 +176,8 @@ def owner_alive(owner: Mapping[str, Any]) -> bool:
 
 
 def _canonical(body: dict[str, Any]) -> str:
-    return jsonsafe.dumps(body, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
+    # ASCII: a lone surrogate in hostile input is escaped instead of failing to encode
+    return jsonsafe.dumps(body, sort_keys=True, separators=(",", ":"))
 
 
 def _busy(exc: sqlite3.OperationalError) -> bool:

@@ -113,9 +113,20 @@ def execute_on_drone(
     settings: Settings,
     store: Store,
     progress: ProgressFn | None = None,
+    proposal: FlightProposal | None = None,
 ) -> FlightReport:
-    """Fly a verified plan (gates in the module docstring); returns the flight report."""
-    proposal = check_flight_gates(plan_id, backend, uri, settings=settings, store=store)
+    """Fly a verified plan (gates in the module docstring); returns the flight report.
+
+    ``proposal``: the result of ``check_flight_gates`` for the same plan, backend and uri
+    (e.g. the one a confirmation dialog showed); its plan is flown as loaded then, and
+    the plan is not read again.
+    """
+    if (
+        proposal is None
+        or proposal.plan is None
+        or ((proposal.plan_id, proposal.backend, proposal.uri) != (plan_id, backend, uri))
+    ):
+        proposal = check_flight_gates(plan_id, backend, uri, settings=settings, store=store)
     if confirm is not True:
         raise VehicleError(
             "the flight was not confirmed; nothing was sent to the vehicle. " + proposal.summary,

@@ -33,7 +33,6 @@ stored, where the vehicle was, and what its own failsafe is expected to do
 from __future__ import annotations
 
 import logging
-import math
 import threading
 import time
 from collections.abc import Callable, Mapping
@@ -78,9 +77,10 @@ def make_backend(
     if name == "sim":
         from stl_preflight.vehicle.sim import Disturbance, SimBackend
 
-        # sim_time_scale <= 0 means "as fast as possible" (config, --sim-time-scale): unpaced
-        scale = settings.sim_time_scale if settings.sim_time_scale > 0 else math.inf
-        return SimBackend(time_scale=scale, disturbance=Disturbance.from_mapping(disturbance))
+        return SimBackend(
+            time_scale=settings.sim_time_scale,  # <= 0: unpaced, as fast as possible
+            disturbance=Disturbance.from_mapping(disturbance),
+        )
     if disturbance:
         raise VehicleError(
             f"a disturbance can only be injected into the sim backend, not {name!r}",

@@ -232,3 +232,16 @@ def test_execute_on_drone_reads_the_plan_once(
     monkeypatch.setattr(Store, "get", counting)
     report = execute_on_drone(plan_id, "sim", None, True, settings=settings, store=store)
     assert report.status == "completed" and reads == [plan_id]
+    # the proposal a confirmation dialog showed: flown as loaded, not read again
+    proposal = check_flight_gates(plan_id, settings=settings, store=store)
+    assert len(reads) == 2
+    report = execute_on_drone(
+        plan_id, "sim", None, True, settings=settings, store=store, proposal=proposal
+    )
+    assert report.status == "completed" and len(reads) == 2
+    # a proposal for another plan is not trusted for this one
+    other = store.put("plan", plan_record())
+    report = execute_on_drone(
+        other, "sim", None, True, settings=settings, store=store, proposal=proposal
+    )
+    assert report.plan_id == other and reads[-1] == other

@@ -112,6 +112,13 @@ def test_non_finite_numbers_are_valid_json_in_the_store(store: Store) -> None:
     assert json.loads(sample, parse_constant=strict) == {"x": "NaN", "y": 1.0}
 
 
+def test_hostile_strings_round_trip(store: Store) -> None:
+    record = plan_record()
+    record["mission"] = {**record["mission"], "name": '\ud800 \u00e9 \x00 "}'}
+    plan_id = store.put("plan", record)
+    assert store.get("plan", plan_id)["mission"]["name"] == '\ud800 \u00e9 \x00 "}'
+
+
 def test_not_found_errors_list_no_other_ids(store: Store, settings: Settings) -> None:
     known = [store.put("plan", plan_record()) for _ in range(3)]
     for kind, call in (
