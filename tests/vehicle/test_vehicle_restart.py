@@ -29,6 +29,7 @@ from vehicle_helpers import MISSION, SPEC, plan_record
 
 from stl_preflight.config import Settings
 from stl_preflight.store import Store
+from stl_preflight.vehicle.models import FlightReport, Violation
 
 pytestmark = [pytest.mark.anyio, pytest.mark.e2e, pytest.mark.timeout(600)]
 ROOT = Path(__file__).resolve().parents[2]
@@ -138,6 +139,21 @@ async def test_kill_9_during_check_plan_and_flight_then_restart(tmp_path: Path) 
     async with _server(data, log) as (session, pid):
         await _call_and_kill(session, pid, "check_feasibility", {"spec": SPEC, "mission": mission})
 
+    # a finished flight whose flown robustness is -inf (a deadline never reached)
+    never = FlightReport(
+        flight_id="f-neverreach",
+        plan_id=plan_id,
+        status="aborted",
+        backend="sim",
+        robustness=float("-inf"),
+        violations=[Violation(id="s1", text="F[0,8] g", robustness=float("-inf"))],
+    )
+    store.put(
+        "flight",
+        {"plan_id": plan_id, "status": "aborted", "report": never.model_dump(mode="json")},
+        never.flight_id,
+    )
+
     # restart: nothing lost, nothing half-written, the flight is interrupted
     kinds = _check_store(store.path)
     assert {plan_id, second_plan} <= set(kinds["plan"]) and flight_id in kinds["flight"]
@@ -154,6 +170,10 @@ async def test_kill_9_during_check_plan_and_flight_then_restart(tmp_path: Path) 
             not aborted.is_error
             and "nothing to abort" in ((aborted.structured_content or {})["message"])
         )
+        for tool in ("flight_status", "abort_flight"):  # validated against the outputSchema
+            inf = await session.call_tool(tool, {"flight_id": never.flight_id})
+            assert not inf.is_error, inf.content
+            assert (inf.structured_content or {})["robustness"] == "-Infinity"
         resource = await session.read_resource(f"plan://{plan_id}")
         json.loads(resource.contents[0].text, parse_constant=_strict)  # type: ignore[union-attr]
         again = await session.call_tool(
