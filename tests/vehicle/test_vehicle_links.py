@@ -52,8 +52,12 @@ def test_pymavlink_itself_executes_a_bin_path(tmp_path: Path) -> None:
     script, marker = _marker_script(tmp_path / "bin", "marker.sh")
     code = textwrap.dedent(
         f"""
+        import os, time
         from pymavlink import mavutil
         conn = mavutil.mavlink_connection({str(script)!r})
+        deadline = time.monotonic() + 20
+        while not os.path.exists({str(marker)!r}) and time.monotonic() < deadline:
+            time.sleep(0.05)  # close() would kill the child before it writes
         conn.close()
         """
     )
