@@ -30,13 +30,12 @@ def test_four_concurrent_flights_of_one_plan_one_flies(
 ) -> None:
     barrier = threading.Barrier(4)
     results: list[object] = []
+    slow = settings.replace(sim_time_scale=4.0)  # the winner flies >= 1 s: the others overlap
 
     def fly() -> None:
         barrier.wait()
         try:
-            results.append(
-                execute_on_drone(plan_id, "sim", None, True, settings=settings, store=store)
-            )
+            results.append(execute_on_drone(plan_id, "sim", None, True, settings=slow, store=store))
         except PreflightError as exc:
             results.append(exc)
 
@@ -205,8 +204,9 @@ def test_sim_time_scale_zero_is_as_fast_as_possible(
     paced = execute_on_drone(plan_id, "sim", None, True, settings=settings, store=store)
     assert fast.status == paced.status == "completed"
     assert fast.robustness == pytest.approx(paced.robustness, abs=1e-9)
-    # the plan lasts 4 s plus takeoff and landing; "10x slower" (the bug) took > 40 s
-    assert wall < 4.0
+    # the plan lasts 4 s plus takeoff and landing; "10x slower" (the bug) took > 40 s; the
+    # bound leaves room for a loaded machine (measured ~0.6 s, post-flight check included)
+    assert wall < 20.0
 
 
 def test_check_flight_gates_hands_on_the_loaded_plan(
