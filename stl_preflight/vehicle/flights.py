@@ -7,7 +7,8 @@ armed. ``start`` hands the flight to a worker thread:
     geofence upload → arm → takeoff → timed path (watchdog, abort, progress) → land
     → close link → post-flight check → flight record + telemetry in SQLite
 
-The worker polls telemetry every ``POLL_S``, stores it in batches, feeds the watchdog
+The worker polls telemetry every ``POLL_S``, stores it in batches (and the live report in
+the flight record every ``SAVE_EVERY_S``, so a crash loses at most that), feeds the watchdog
 (freshness, geofence) and honours ``abort`` (land now, or stop the motors if it is not
 flying). Whatever goes wrong inside the worker, its last act is to land the vehicle and
 record the flight as ``failed`` with the reason: that is why its top level catches every
@@ -56,6 +57,7 @@ from stl_preflight.vehicle.watchdog import Watchdog
 
 log = logging.getLogger(__name__)
 POLL_S = 0.02
+SAVE_EVERY_S = 1.0  # the flight record follows the live report this often (wall s)
 ProgressFn = Callable[[float, float | None, str], None]
 FAILSAFE = {
     "sim": "nothing: the built-in simulator ran inside the server process and stopped with it",
@@ -122,6 +124,7 @@ class Flight:
     lock: threading.Lock = field(default_factory=threading.Lock)
     watchdog_seen: int = 0
     seq: int = 0
+    saved_at: float = 0.0  # wall clock of the last _save
 
     def event(self, text: str) -> None:
         with self.lock:
@@ -467,6 +470,8 @@ def _drain(f: Flight, watchdog: Watchdog) -> None:
         f.seq += len(new)
     now = time.time()
     f.store.add_telemetry(f.flight_id, [{**smp.to_dict(), "wall_time_s": now} for smp in new], seq)
+    if now - f.saved_at >= SAVE_EVERY_S:
+        _save(f)
 
 
 def _forward(f: Flight, watchdog: Watchdog) -> None:
@@ -548,6 +553,7 @@ def _finish(f: Flight, status: FlightStatus) -> None:
 
 
 def _save(f: Flight) -> None:
+    f.saved_at = time.time()
     report = f.live_report()
     f.store.put(
         "flight",

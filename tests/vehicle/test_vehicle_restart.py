@@ -122,7 +122,7 @@ async def test_kill_9_during_check_plan_and_flight_then_restart(tmp_path: Path) 
         with anyio.fail_after(60):
             while True:
                 status = await session.call_tool("flight_status", {"flight_id": flight_id})
-                if (status.structured_content or {}).get("progress", 0) > 0.1:
+                if (status.structured_content or {}).get("progress", 0) > 0.5:
                     break
                 await anyio.sleep(0.1)
         os.kill(pid, signal.SIGKILL)
@@ -165,6 +165,7 @@ async def test_kill_9_during_check_plan_and_flight_then_restart(tmp_path: Path) 
         assert report["status"] == "interrupted"
         assert "last telemetry" in report["message"] and report["last_telemetry_time"] > 0
         assert "simulator" in report["failsafe"]
+        assert 0 < report["progress"] < 1 and "took off" in " ".join(report["events"])
         aborted = await session.call_tool("abort_flight", {"flight_id": flight_id})
         assert (
             not aborted.is_error
