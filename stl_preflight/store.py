@@ -19,8 +19,9 @@ back-off for ``RETRY_S`` in all; only then does the error reach the caller, as a
 string ``"Infinity"``, ``"-Infinity"`` or ``"NaN"`` (``float()`` reads it back), never a
 bare ``Infinity`` token; what ``get`` returns is what a JSON reader of the record sees.
 
-**Signed records.** Every record is stored with ``sig = HMAC-SHA256(key, kind NUL id NUL
-body)`` over its canonical JSON text (sorted keys, no spaces, ASCII with escapes). The 32-byte key lives
+**Signed records.** Every record is stored with ``sig = key_id ":" HMAC-SHA256(key, kind
+NUL id NUL body)`` (``key_id``: a hash naming the key, so a replaced key is reported as
+such) over its canonical JSON text (sorted keys, no spaces, ASCII with escapes). The 32-byte key lives
 in the data folder (``KEY_FILE``, created with mode 0600 on first use, by exactly one
 process: ``O_EXCL``). Reads of the kinds in ``SIGNED_KINDS`` — plans, which decide what a
 vehicle flies — check the signature; an edited row, a row moved to another id and an
@@ -269,9 +270,14 @@ class Store:
             self._key = _load_or_create_key(self.key_path)
         return self._key
 
+    def _key_id(self) -> str:
+        """Names the key (not secret: a hash of it), so a replaced key is told apart."""
+        return hashlib.sha256(b"key-id\0" + self._signing_key()).hexdigest()[:12]
+
     def _sign(self, kind: str, record_id: str, text: str) -> str:
         msg = f"{kind}\0{record_id}\0{text}".encode()
-        return hmac.new(self._signing_key(), msg, hashlib.sha256).hexdigest()
+        mac = hmac.new(self._signing_key(), msg, hashlib.sha256).hexdigest()
+        return f"{self._key_id()}:{mac}"
 
     def _check(self, kind: str, record_id: str, text: str, sig: str | None) -> None:
         if sig is None:
@@ -280,6 +286,14 @@ class Store:
                 "version or outside the server); it is not trusted",
                 fix="plan the mission again with plan_mission and use the new plan_id",
                 code="record_unsigned",
+            )
+        if sig.partition(":")[0] != self._key_id():
+            raise RecordIntegrityError(
+                f"{kind} {record_id!r} was signed with another key than this data folder's "
+                f"{KEY_FILE} (the key was replaced or the record copied from elsewhere); it is "
+                "not trusted",
+                fix="plan the mission again with plan_mission and use the new plan_id",
+                code="record_other_key",
             )
         if not hmac.compare_digest(sig, self._sign(kind, record_id, text)):
             raise RecordIntegrityError(

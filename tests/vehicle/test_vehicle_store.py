@@ -72,6 +72,15 @@ def test_verified_false_string_and_unsigned_rows_are_refused(
     assert store.list_ids("flight") == []
 
 
+def test_a_replaced_key_is_reported_as_such(store: Store, plan_id: str) -> None:
+    store.key_path.unlink()
+    fresh = Store(store.path)  # creates a new key
+    with pytest.raises(RecordIntegrityError) as err:
+        fresh.get("plan", plan_id)
+    assert err.value.code == "record_other_key"
+    assert fresh.get("plan", fresh.put("plan", plan_record()))["verified"] is True
+
+
 def test_a_signed_body_moved_to_another_id_is_refused(store: Store, plan_id: str) -> None:
     other = store.put("plan", plan_record(wps=None))
     db = sqlite3.connect(store.path)
