@@ -110,7 +110,9 @@ async def test_kill_9_during_check_plan_and_flight_then_restart(tmp_path: Path) 
     data = tmp_path / "data"
     log = tmp_path / "server-stderr.log"
     store = Store(Settings(data_dir=data).db_path)
-    plan_id = store.put("plan", plan_record())
+    vacuous = plan_record()
+    vacuous["robustness"] = float("inf")  # as for a spec that holds vacuously: plan:// is JSON
+    plan_id = store.put("plan", vacuous)
 
     # 1. a sim flight killed in the air (--sim-time-scale 1: the path lasts 4 s)
     async with _server(data, log) as (session, pid):
@@ -176,7 +178,8 @@ async def test_kill_9_during_check_plan_and_flight_then_restart(tmp_path: Path) 
             assert not inf.is_error, inf.content
             assert (inf.structured_content or {})["robustness"] == "-Infinity"
         resource = await session.read_resource(f"plan://{plan_id}")
-        json.loads(resource.contents[0].text, parse_constant=_strict)  # type: ignore[union-attr]
+        body = json.loads(resource.contents[0].text, parse_constant=_strict)  # type: ignore[union-attr]
+        assert body["robustness"] == "Infinity"
         again = await session.call_tool(
             "execute_on_drone", {"plan_id": second_plan, "confirm": True}
         )
