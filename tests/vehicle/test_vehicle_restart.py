@@ -226,3 +226,26 @@ async def test_two_servers_on_one_data_folder(tmp_path: Path) -> None:
     assert not any("locked" in t for t in texts)
     kinds = _check_store(store.path)
     assert len(kinds["plan"]) == 9
+
+
+async def test_marker_script_uri_refused_through_the_client(tmp_path: Path) -> None:
+    """Issue 18's attack through the SDK client: nothing runs, the error says what to do."""
+    data = tmp_path / "data"
+    store = Store(Settings(data_dir=data).db_path)
+    plan_id = store.put("plan", plan_record())
+    marker = tmp_path / "marker-ran"
+    script = tmp_path / "bin" / "marker.sh"
+    script.parent.mkdir()
+    script.write_text(f"#!/bin/sh\necho ran > {marker}\n")
+    script.chmod(0o755)
+    async with _server(data, tmp_path / "server.log") as (session, _):
+        for uri in (str(script), f"/usr/bin/../..{script}", "/dev/null"):
+            result = await session.call_tool(
+                "execute_on_drone",
+                {"plan_id": plan_id, "backend": "mavlink", "uri": uri, "confirm": True},
+            )
+            text = json.dumps([c.model_dump() for c in result.content])
+            assert result.is_error and "is not allowed" in text and "udpin:" in text, text
+    await anyio.sleep(0.5)
+    assert not marker.exists()
+    assert store.list_ids("flight") == []
