@@ -2,10 +2,11 @@
 
 This is the room's core entry point (``tools.planning.plan_mission`` and
 :mod:`.joint` call it): build the MILP (:mod:`.problem`), solve it in two phases
-(:mod:`.solve`), read the trajectory, and re-check it with the robustness monitor
-(:mod:`stl_preflight.stl.robustness`) on a formula the caller names — the *original*
-spec, not the decomposed pieces that were planned — and against the map's obstacles at
-their active steps. A plan is ``verified`` when both robustness values are >= 0 (up to
+(:mod:`.solve`), read the trajectory, and re-check it with the continuous-path monitor
+(:mod:`stl_preflight.mission.pathcheck`) on a formula the caller names — the *original*
+spec, not the decomposed pieces that were planned — and against the map (workspace,
+obstacles while active) along the zero-order-hold curve the vehicle flies between
+samples. A plan is ``verified`` when both robustness values are >= 0 (up to
 :data:`ACCEPT_TOL`, the solver's feasibility tolerance).
 """
 
@@ -20,10 +21,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from stl_preflight.mission.model import Mission
+from stl_preflight.mission.pathcheck import check_path
 from stl_preflight.plan.problem import PlanProblem, build_problem
 from stl_preflight.plan.solve import ProgressFn, SolveReport, solve_model
-from stl_preflight.stl.ast import Formula, Not, TimeUnit
-from stl_preflight.stl.robustness import formula_horizon, robustness, robustness_at
+from stl_preflight.stl.ast import Formula, TimeUnit
+from stl_preflight.stl.continuous import Trajectory
+from stl_preflight.stl.robustness import formula_horizon
 
 ACCEPT_TOL = 1e-6
 Array = NDArray[np.float64]
@@ -64,36 +67,33 @@ def planning_steps(formulas: Sequence[Formula], mission: Mission, time_unit: Tim
     return max([mission.horizon_steps, *need])
 
 
+def plan_path(problem: PlanProblem, x: Array, mission: Mission) -> Trajectory:
+    """The continuous zero-order-hold path of a solved plan (every planning step a breakpoint)."""
+    s = problem.states(x)
+    dyn = problem.dynamics
+    values = {name: s[:, i] for i, name in enumerate(dyn.state_names)}
+    if not mission.vehicle.is_double:  # the commanded velocity of each segment, 0 at the end
+        u = np.vstack([problem.inputs(x), np.zeros((1, len(dyn.input_names)))])
+        values.update({name: u[:, i] for i, name in enumerate(dyn.input_names)})
+    times = np.arange(s.shape[0]) * dyn.dt_s
+    return Trajectory.zoh(
+        times, values, double=mission.vehicle.is_double, step_s=mission.time_step_s
+    )
+
+
 def verify(
     problem: PlanProblem, x: Array, check: Formula, mission: Mission, time_unit: TimeUnit
 ) -> tuple[float, float | None]:
-    """``(robustness of check at 0, min robustness of "not in obstacle" at active steps)``."""
-    sig = problem.signals(x)
-    rho = robustness_at(
-        check,
-        sig,
-        time_unit=time_unit,
-        time_step_s=mission.time_step_s,
-        horizon_steps=mission.horizon_steps,
-    )
-    from stl_preflight.mission.geometry import region_formula
+    """``(robustness of check, robustness of the map constraints)`` along the continuous path.
 
-    worst: float | None = None
-    k = problem.mission_steps
-    for region in mission.obstacles():
-        steps = np.array([s for s in range(k + 1) if mission.is_active(region, s)], dtype=int)
-        if steps.size == 0:
-            continue
-        r = robustness(
-            Not(region_formula(region, mission.state_vars)),
-            sig,
-            time_unit="step",
-            time_step_s=mission.time_step_s,
-            horizon_steps=mission.horizon_steps,
-        )
-        value = float(r[steps].min())
-        worst = value if worst is None else min(worst, value)
-    return rho, worst
+    Both come from :func:`stl_preflight.mission.pathcheck.check_path`: ``check`` (the
+    original spec) on ``[0, horizon_steps]``, with ``G`` bodies and ``U`` left sides
+    holding between samples; the workspace and every obstacle while active, along the
+    whole zero-order-hold curve. Exact for linear predicates; for nonlinear ones the
+    values are certified lower bounds.
+    """
+    result = check_path(check, time_unit, mission, plan_path(problem, x, mission))
+    return result.robustness, result.map_robustness
 
 
 def plan_pieces(

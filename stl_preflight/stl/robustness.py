@@ -24,6 +24,17 @@ holds at least ``t + formula_horizon(f) + 1`` samples; plans and flights are mad
 long, so at ``t = 0`` nothing is clipped. Values at late steps are "as far as the signal
 goes" and should not be read as verdicts.
 
+**Between samples.** :func:`robustness` is the sampled semantics. The continuous-path
+monitor (:mod:`stl_preflight.stl.continuous`) runs this same evaluator with a
+``between`` hook: for a state formula ``φ`` it returns ``m[k] = min`` of ``rho(φ)`` over
+the continuous time between steps ``k`` and ``k+1``; ``G[a,b]φ`` and the left side of
+``U`` then also take the minimum of ``m`` over the step intervals inside their window,
+so they hold along the path, not only at its samples. ``F`` and the right side of ``U``
+stay at samples. With the hook, negations are pushed through ``! & | F`` first
+(``!F φ = G !φ``, ``!(a & b) = !a | !b``) so that a ``G`` written as ``!F`` is checked
+between samples too; ``!(φ U ψ)`` keeps its ``U`` with the left side at samples, which
+is conservative under the negation (a larger ``min`` becomes a smaller ``-min``).
+
 Complexity: sliding min/max windows use the van Herk / Gil-Werman filter (O(N) per
 operator, vectorised); ``U[a,b]`` is a recursion over the ``b - a + 1`` window offsets,
 each step vectorised over all ``t`` (O(N·(b-a+1))).
@@ -50,6 +61,8 @@ from stl_preflight.stl.ast import (
     Ref,
     TimeUnit,
     Until,
+    is_temporal_free,
+    unref,
 )
 from stl_preflight.stl.evaluate import predicate_margin
 
@@ -125,6 +138,10 @@ def _predicate(p: Predicate, signals: Mapping[str, Array], n: int) -> Array:
 # --------------------------------------------------------------------------- formulas
 
 
+Between = Callable[[Formula], Array]
+"""``between(φ)[k]``: min of ``rho(φ)`` over continuous time in ``[k, k+1]`` (``n - 1`` values)."""
+
+
 class _Evaluator:
     """One evaluation of one formula over one trajectory (memoised per node object)."""
 
@@ -135,15 +152,19 @@ class _Evaluator:
         time_unit: TimeUnit,
         time_step_s: float,
         horizon_steps: int,
+        between: Between | None = None,
     ) -> None:
         self.signals = signals
         self.n = n
         self.time_unit: TimeUnit = time_unit
         self.time_step_s = time_step_s
         self.horizon_steps = horizon_steps
+        self.between = between
         # keyed by id(): structural hashing of deep frozen trees is O(size) per lookup;
         # the node is stored alongside so its id cannot be reused while we run.
         self.memo: dict[int, tuple[Formula, Array]] = {}
+        self.neg_memo: dict[int, tuple[Formula, Array]] = {}
+        self.between_memo: dict[int, tuple[Formula, Array]] = {}
 
     def steps(self, interval: Interval) -> tuple[int, int]:
         return interval.to_steps(self.time_unit, self.time_step_s, self.horizon_steps)
@@ -165,6 +186,8 @@ class _Evaluator:
         if isinstance(f, Ref):
             return self.rho(f.body)
         if isinstance(f, Not):
+            if self.between is not None:
+                return self.rho_not(f.arg)
             return -self.rho(f.arg)
         if isinstance(f, And):
             return np.minimum.reduce([self.rho(g) for g in f.args])
@@ -172,20 +195,60 @@ class _Evaluator:
             return np.maximum.reduce([self.rho(g) for g in f.args])
         if isinstance(f, Always):
             a, b = self.steps(f.interval)
-            return window_min(self.rho(f.arg), a, b)
+            out = window_min(self.rho(f.arg), a, b)
+            gaps = self.gaps(f.arg)
+            if gaps is not None:  # the step intervals [t+a, t+b-1] lie inside the window
+                np.minimum(out, window_min(gaps, a, b - 1), out=out)
+            return out
         if isinstance(f, Eventually):
             a, b = self.steps(f.interval)
             return window_max(self.rho(f.arg), a, b)
         if isinstance(f, Until):
             a, b = self.steps(f.interval)
-            return self._until(self.rho(f.left), self.rho(f.right), a, b)
+            return self._until(self.rho(f.left), self.rho(f.right), a, b, self.gaps(f.left))
         raise TypeError(f"not an STL formula node: {f!r}")
 
-    def _until(self, r1: Array, r2: Array, a: int, b: int) -> Array:
+    def rho_not(self, g: Formula) -> Array:
+        """``rho(!g)`` with the negation pushed inwards (continuous mode; see the module docstring)."""
+        hit = self.neg_memo.get(id(g))
+        if hit is not None and hit[0] is g:
+            return hit[1]
+        inner = unref(g)
+        out: Array
+        if isinstance(inner, Not):
+            out = self.rho(inner.arg)
+        elif isinstance(inner, And):
+            out = np.maximum.reduce([self.rho_not(c) for c in inner.args])
+        elif isinstance(inner, Or):
+            out = np.minimum.reduce([self.rho_not(c) for c in inner.args])
+        elif isinstance(inner, Eventually):
+            out = self.rho(Always(inner.interval, Not(inner.arg)))
+        elif isinstance(inner, Always):
+            out = self.rho(Eventually(inner.interval, Not(inner.arg)))
+        else:  # predicates, constants, and U (left side at samples: conservative)
+            out = -self.rho(inner)
+        self.neg_memo[id(g)] = (g, out)
+        return out
+
+    def gaps(self, body: Formula) -> Array | None:
+        """``between(body)`` padded to ``n`` with ``+inf`` (None: sampled mode or a temporal body)."""
+        if self.between is None or not is_temporal_free(body):
+            return None
+        hit = self.between_memo.get(id(body))
+        if hit is not None and hit[0] is body:
+            return hit[1]
+        out = np.full(self.n, np.inf)
+        out[: self.n - 1] = self.between(body)
+        self.between_memo[id(body)] = (body, out)
+        return out
+
+    def _until(self, r1: Array, r2: Array, a: int, b: int, gaps: Array | None = None) -> Array:
         """``max_{k=a..b} min(r2[t+k], m_k[t])`` with ``m_k[t] = min r1[t..t+k]``.
 
         ``m_a`` is a sliding window minimum; ``m_{k+1} = min(m_k, r1[t+k+1])``. Past the
         signal end ``r2`` is ``-inf`` (clipping), so such ``t'`` never win the max.
+        ``gaps`` (continuous mode): ``m_k`` also takes the minimum over the step
+        intervals ``[t, t+k]``, i.e. ``m_{k+1} = min(m_k, gaps[t+k], r1[t+k+1])``.
         """
         n = self.n
         if a > b or a >= n:
@@ -196,9 +259,15 @@ class _Evaluator:
         r2_ext = np.full(n + b + 1, -np.inf)
         r2_ext[:n] = r2
         running = window_min(r1, 0, a)  # min r1[t .. t+a] (clipped: +inf padding)
+        gap_ext = np.full(n + b + 1, np.inf)
+        if gaps is not None:
+            gap_ext[:n] = gaps
+            np.minimum(running, window_min(gaps, 0, a - 1), out=running)
         best = np.minimum(running, r2_ext[a : a + n])
         for k in range(a + 1, b + 1):
             running = np.minimum(running, r1_ext[k : k + n])
+            if gaps is not None:
+                np.minimum(running, gap_ext[k - 1 : k - 1 + n], out=running)
             np.maximum(best, np.minimum(running, r2_ext[k : k + n]), out=best)
         return best
 
@@ -255,8 +324,23 @@ def robustness(
     A variable the trajectory lacks raises :class:`SpecError` naming it and the signals
     present. Division by zero follows IEEE (``±inf``/``nan``) without warnings.
     """
+    return _evaluate(
+        f, signals, time_unit=time_unit, time_step_s=time_step_s, horizon_steps=horizon_steps
+    )
+
+
+def _evaluate(
+    f: Formula,
+    signals: Mapping[str, object],
+    *,
+    time_unit: TimeUnit,
+    time_step_s: float,
+    horizon_steps: int,
+    between: Between | None = None,
+) -> Array:
+    """:func:`robustness`, optionally with the continuous-path ``between`` hook."""
     arrays, n = _signals(signals)
-    evaluator = _Evaluator(arrays, n, time_unit, time_step_s, horizon_steps)
+    evaluator = _Evaluator(arrays, n, time_unit, time_step_s, horizon_steps, between)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         out = evaluator.rho(f)
     return np.array(out, dtype=np.float64, copy=True)
