@@ -38,6 +38,7 @@ from stl_preflight.vehicle.flights import MANAGER
 from stl_preflight.vehicle.gates import (
     check_backend,
     check_geofence,
+    check_path,
     check_speeds,
     load_plan,
     summary,
@@ -66,6 +67,7 @@ def _offline_gates(
     passed.append("plan inside the geofence (workspace and altitude band)")
     check_speeds(plan, backend)
     passed.append("speeds and accelerations within the vehicle's limits")
+    passed.append(check_path(plan))
     return plan, passed
 
 

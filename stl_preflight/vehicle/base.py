@@ -32,8 +32,11 @@ from typing import Any, Protocol
 
 from stl_preflight.errors import VehicleError
 from stl_preflight.mission.model import Mission
+from stl_preflight.stl.continuous import Trajectory
 
 Vec3 = tuple[float, float, float]
+ZOH_TOL_M = 1e-4
+"""Largest mismatch between stored positions and the velocities' ZOH path, metres."""
 
 
 # --------------------------------------------------------------------------- frames
@@ -179,46 +182,127 @@ class FlightPlan:
 
     @classmethod
     def from_record(cls, plan_id: str, record: Mapping[str, Any]) -> FlightPlan:
-        """Build from a ``plan`` record (fields documented in ``store.py``)."""
+        """Build from a ``plan`` record (fields documented in ``store.py``), strictly.
+
+        The record is data from disk, not a promise: every number must be a finite JSON
+        number (not a string, not a boolean, not NaN), waypoint times must strictly
+        increase, ``verified`` must be the JSON ``true`` itself (``"false"`` is not true),
+        and the mission is validated again. Anything else is a ``VehicleError``.
+        """
+
+        def refuse(what: str) -> VehicleError:
+            return VehicleError(
+                f"plan {plan_id!r} is malformed ({what}); it cannot be flown",
+                fix="plan the mission again with plan_mission and use the new plan_id",
+                code="bad_plan",
+            )
+
+        def number(value: object, what: str) -> float:
+            if isinstance(value, bool) or not isinstance(value, int | float):
+                raise refuse(f"{what} is {value!r}, not a number")
+            if not math.isfinite(value):
+                raise refuse(f"{what} is {value!r}, not a finite number")
+            return float(value)
+
         try:
             mission = record["mission"]
             if not isinstance(mission, Mission):
                 mission = Mission.model_validate(mission)
-            dt = float(record.get("time_step_s") or mission.time_step_s)
+            raw_dt = record.get("time_step_s")
+            dt = number(raw_dt, "time_step_s") if raw_dt is not None else mission.time_step_s
             alt = mission.vehicle.flight_altitude_m
-            wps = tuple(
-                Waypoint(
-                    t_s=float(w.get("t_s", i * dt)),
-                    x=float(w["x"]),
-                    y=float(w["y"]),
-                    z=float(w["z"]) if w.get("z") is not None else alt,
-                    vx=float(w.get("vx") or 0.0),
-                    vy=float(w.get("vy") or 0.0),
-                    vz=float(w.get("vz") or 0.0),
+            raw = record["waypoints"]
+            if not isinstance(raw, list | tuple):
+                raise refuse(f"waypoints is {type(raw).__name__}, not a list")
+            wps = []
+            for i, w in enumerate(raw):
+                if not isinstance(w, Mapping):
+                    raise refuse(f"waypoint {i} is {type(w).__name__}, not an object")
+
+                def field_(key: str, default: float, w: Mapping[str, Any] = w, i: int = i) -> float:
+                    value = w.get(key)
+                    return default if value is None else number(value, f"waypoint {i} {key}")
+
+                wps.append(
+                    Waypoint(
+                        t_s=field_("t_s", i * dt),
+                        x=number(w.get("x"), f"waypoint {i} x"),
+                        y=number(w.get("y"), f"waypoint {i} y"),
+                        z=field_("z", alt),
+                        vx=field_("vx", 0.0),
+                        vy=field_("vy", 0.0),
+                        vz=field_("vz", 0.0),
+                    )
                 )
-                for i, w in enumerate(record["waypoints"])
-            )
         except (KeyError, TypeError, ValueError) as exc:
-            raise VehicleError(
-                f"plan {plan_id!r} is malformed ({exc}); it cannot be flown",
-                fix="plan the mission again with plan_mission and use the new plan_id",
-                code="bad_plan",
-            ) from exc
+            raise refuse(str(exc)) from exc
         if len(wps) < 2:
             raise VehicleError(
                 f"plan {plan_id!r} has {len(wps)} waypoint(s); a flight needs at least 2",
                 fix="plan the mission again with plan_mission",
                 code="bad_plan",
             )
+        for i in range(1, len(wps)):
+            if not wps[i].t_s > wps[i - 1].t_s:
+                raise refuse(
+                    f"waypoint {i} has t_s={wps[i].t_s:g}, not after waypoint {i - 1} "
+                    f"(t_s={wps[i - 1].t_s:g}); times must strictly increase"
+                )
+        verified = record.get("verified", False)
+        level = record.get("level", 1)
+        if isinstance(level, bool) or not isinstance(level, int):
+            raise refuse(f"level is {level!r}, not an integer")
+        rho = record.get("robustness")
+        if rho is not None and (isinstance(rho, bool) or not isinstance(rho, int | float)):
+            raise refuse(f"robustness is {rho!r}, not a number")
+        spec = record.get("spec") or {}
+        if not isinstance(spec, Mapping):
+            raise refuse(f"spec is {type(spec).__name__}, not an object")
         return cls(
             plan_id=plan_id,
             mission=mission,
-            spec=record.get("spec") or {},
-            level=int(record.get("level", 1)),
+            spec=spec,
+            level=level,
             time_step_s=dt,
-            waypoints=wps,
-            verified=bool(record.get("verified", False)),
-            robustness=record.get("robustness"),
+            waypoints=tuple(wps),
+            verified=verified is True,
+            robustness=None if rho is None else float(rho),
+        )
+
+    def path(self) -> Trajectory:
+        """The continuous path :meth:`reference` flies, as the monitor's :class:`Trajectory`.
+
+        Double integrator: the cubic Hermite reference through ``(p_k, v_k)`` is the ZOH
+        parabola ``p_k + v_k τ + a_k τ²/2`` exactly when ``p_{k+1} − p_k = (v_k + v_{k+1}) h/2``
+        (one constant acceleration per segment); single integrator: straight lines at
+        ``(p_{k+1} − p_k)/h``, which must be the stored velocity. A record that breaks
+        this (ZOH_TOL_M, a tenth of a millimetre) is not a plan of the mission's vehicle,
+        and is refused rather than flown on a curve nobody checked.
+        """
+        wps = self.waypoints
+        double = self.mission.vehicle.is_double
+        for k in range(len(wps) - 1):
+            a, b = wps[k], wps[k + 1]
+            h = b.t_s - a.t_s
+            for axis, pa, pb, va, vb in zip("xyz", a.pos, b.pos, a.vel, b.vel, strict=True):
+                if axis == "z" and "z" not in self.mission.state_vars:
+                    continue
+                drift = pb - pa - ((va + vb) * h / 2 if double else va * h)
+                if abs(drift) > ZOH_TOL_M:
+                    raise VehicleError(
+                        f"plan {self.plan_id!r}: waypoints {k} and {k + 1} are not a "
+                        f"{self.mission.vehicle.model} path ({axis} moves {pb - pa:.6g} m in "
+                        f"{h:g} s, the velocities give {pb - pa - drift:.6g} m)",
+                        fix="plan the mission again with plan_mission and fly the new plan_id",
+                        code="bad_plan",
+                    )
+        names = self.mission.state_vars
+        t0 = wps[0].t_s
+        values = {n: [float(getattr(w, n)) for w in wps] for n in names}
+        if not double:
+            values.update({"v" + n: [float(getattr(w, "v" + n)) for w in wps] for n in names})
+        return Trajectory.zoh(
+            [w.t_s - t0 for w in wps], values, double=double, step_s=self.mission.time_step_s
         )
 
     @property

@@ -1,11 +1,22 @@
 """Safety gates that run before anything moves (no vehicle link needed).
 
-In order: (1) the plan exists and the robustness monitor verified it; (2) every waypoint
-lies inside the geofence (workspace, altitude band; ``base.geofence_for``) and its speeds
-and accelerations stay within the mission's vehicle limits and the backend's hard limits.
-Speeds are checked on the waypoints' velocities and on the finite differences
-``|Δp|/Δt`` per axis; accelerations (double integrators) on ``|Δv|/Δt``, with a relative
-tolerance of 1e-3 for solver round-off. The confirmation and real-vehicle gates follow in
+In order: (1) the plan exists, its record parses strictly (``FlightPlan.from_record``:
+finite numbers, strictly increasing times, ``verified`` the JSON ``true``) and the
+planner verified it; (2) every waypoint lies inside the geofence (workspace, altitude
+band; ``base.geofence_for``) and its speeds and accelerations stay within the mission's
+vehicle limits and the backend's hard limits; (3) the plan is *re-verified*: the
+continuous-path monitor (``mission.pathcheck.check_path``) runs again on the stored spec
+and on the mission as validated at planning, along the curve the vehicle will fly
+(``FlightPlan.path``), so a record edited after planning does not fly.
+
+Speeds: with ``speed_limit: norm`` (the default) the bound is on the horizontal norm
+``sqrt(vx² + vy²)`` (vz on its own), with ``per_axis`` on each component. They are
+checked on the waypoints' velocities and on the finite differences ``Δp/Δt``; along a
+ZOH segment the velocity is linear in time, so its norm is largest at a segment end and
+these checks are exact for the continuous path. Accelerations (double integrators):
+``Δv/Δt``, the segment's constant acceleration, with ``accel_limit`` likewise. The
+backends' hard limits are norms (what the autopilots enforce). A relative tolerance of
+1e-3 absorbs solver round-off. The confirmation and real-vehicle gates follow in
 ``tools/execute.py`` and ``flights.py``.
 """
 
@@ -19,9 +30,10 @@ from stl_preflight.store import Store
 from stl_preflight.vehicle.base import FlightPlan, geofence_for
 
 BACKENDS = ("sim", "crazyflie", "mavlink")
-# per-axis hard limits of each backend, m/s (whatever the mission says)
+# hard limits of each backend on the horizontal speed norm, m/s (whatever the mission says)
 BACKEND_MAX_SPEED_MPS = {"sim": math.inf, "crazyflie": 2.0, "mavlink": 12.0}
 _TOL = 1e-3
+ACCEPT_TOL = 1e-6  # the planner's acceptance tolerance (solver feasibility), plan/planner.py
 
 
 def load_plan(plan_id: str, store: Store) -> FlightPlan:
@@ -83,45 +95,109 @@ def check_geofence(plan: FlightPlan) -> None:
                 )
 
 
-def max_speed_mps(plan: FlightPlan) -> float:
-    """Largest per-axis speed of the plan (waypoint velocities and finite differences)."""
-    best = 0.0
-    wps = plan.waypoints
-    for a, b in itertools.pairwise(wps):
+def _velocities(plan: FlightPlan) -> list[tuple[float, float, float]]:
+    """Every velocity the path has at a segment end: finite differences and (double) waypoints."""
+    out = []
+    for a, b in itertools.pairwise(plan.waypoints):
         h = b.t_s - a.t_s
-        if h > 0:
-            best = max(best, *(abs(pb - pa) / h for pa, pb in zip(a.pos, b.pos, strict=True)))
+        out.append((float((b.x - a.x) / h), float((b.y - a.y) / h), float((b.z - a.z) / h)))
     if plan.mission.vehicle.is_double:
-        best = max(best, *(max(abs(w.vx), abs(w.vy), abs(w.vz)) for w in wps))
-    return best
+        out.extend(w.vel for w in plan.waypoints)
+    return out
+
+
+def _size(v: tuple[float, float, float], shape: str) -> float:
+    """The horizontal size of ``v`` under a bound's shape: the norm, or the largest component."""
+    return math.hypot(v[0], v[1]) if shape == "norm" else max(abs(v[0]), abs(v[1]))
+
+
+def max_speed_mps(plan: FlightPlan) -> float:
+    """Largest horizontal speed of the plan, measured as the mission bounds it (norm or per axis)."""
+    shape = plan.mission.vehicle.speed_limit
+    return max(_size(v, shape) for v in _velocities(plan))
 
 
 def check_speeds(plan: FlightPlan, backend: str) -> None:
     """Gate 2b: speeds (and accelerations) within the vehicle's and the backend's limits."""
     v = plan.mission.vehicle
-    limit = min(v.max_speed, BACKEND_MAX_SPEED_MPS.get(backend, math.inf))
+    vels = _velocities(plan)
     speed = max_speed_mps(plan)
-    if speed > limit * (1 + _TOL) + 1e-9:
-        who = "the mission's vehicle" if limit == v.max_speed else f"the {backend} backend"
-        raise VehicleError(
-            f"plan {plan.plan_id!r} needs {speed:.3f} m/s on one axis, above {who}'s limit of {limit:g} m/s",
-            fix="lower vehicle.max_speed in the mission (or lengthen the deadlines) and plan again",
-            code="speed_limit",
-        )
+    norm_speed = max(_size(u, "norm") for u in vels)
+    vertical = max(abs(u[2]) for u in vels)
+    hard = BACKEND_MAX_SPEED_MPS.get(backend, math.inf)
+    what = "horizontal speed" if v.speed_limit == "norm" else "speed on one axis"
+    for value, limit, who, measure in (
+        (speed, v.max_speed, "the mission's vehicle", what),
+        (vertical, v.max_speed if v.is_3d else math.inf, "the mission's vehicle", "vertical speed"),
+        (norm_speed, hard, f"the {backend} backend", "horizontal speed"),
+    ):
+        if value > limit * (1 + _TOL) + 1e-9:
+            raise VehicleError(
+                f"plan {plan.plan_id!r} needs a {measure} of {value:.3f} m/s, above {who}'s limit "
+                f"of {limit:g} m/s"
+                + (" (speed_limit: norm)" if measure == "horizontal speed" else ""),
+                fix="lower vehicle.max_speed in the mission (or lengthen the deadlines) and plan again",
+                code="speed_limit",
+            )
     if v.is_double:
         wps = plan.waypoints
         for i, (a, b) in enumerate(itertools.pairwise(wps)):
             h = b.t_s - a.t_s
-            acc = (
-                max(abs(vb - va) / h for va, vb in zip(a.vel, b.vel, strict=True)) if h > 0 else 0.0
-            )
+            acc_vec = ((b.vx - a.vx) / h, (b.vy - a.vy) / h, (b.vz - a.vz) / h)
+            acc = max(_size(acc_vec, v.accel_limit), abs(acc_vec[2]))
             if acc > v.accel * (1 + _TOL) + 1e-9:
                 raise VehicleError(
                     f"plan {plan.plan_id!r} accelerates at {acc:.3f} m/s² between waypoints {i} and {i + 1}, "
-                    f"above the vehicle's max_accel {v.accel:g} m/s²",
+                    f"above the vehicle's max_accel {v.accel:g} m/s² (accel_limit: {v.accel_limit})",
                     fix="plan again with the mission's vehicle limits",
                     code="accel_limit",
                 )
+
+
+def check_path(plan: FlightPlan) -> str:
+    """Gate 3: re-verify the stored plan on its continuous path; returns what was checked.
+
+    The stored spec is parsed against the stored mission (validated again by
+    ``FlightPlan.from_record``) and judged with the map constraints by the same monitor
+    the planner used. Refuses (``VehicleError``) a spec that no longer parses, a record
+    whose waypoints are not a path of the vehicle model, and any negative robustness.
+    """
+    from stl_preflight.errors import PreflightError
+    from stl_preflight.mission.pathcheck import check_path as path_check
+    from stl_preflight.mission.resolve import parse_for_mission
+
+    try:
+        spec = parse_for_mission(dict(plan.spec), plan.mission)
+    except PreflightError as exc:
+        raise VehicleError(
+            f"plan {plan.plan_id!r}: its stored spec does not parse against its mission "
+            f"({exc.message}); it cannot be re-verified",
+            fix="plan the mission again with plan_mission and fly the new plan_id",
+            code="plan_not_verified",
+        ) from exc
+    result = path_check(spec.formula, spec.time_unit, plan.mission, plan.path())
+    again = "plan the mission again with plan_mission and fly the new plan_id"
+    if result.robustness < -ACCEPT_TOL:
+        raise VehicleError(
+            f"plan {plan.plan_id!r} fails re-verification: robustness {result.robustness:.4g} "
+            "on its spec along the path the vehicle would fly (the stored record says "
+            f"{plan.robustness!r}); it does not fly",
+            fix=again,
+            code="plan_not_verified",
+        )
+    if result.map_robustness < -ACCEPT_TOL:
+        name = result.worst_map
+        where = "leaves the workspace" if name == "workspace" else f"enters obstacle {name!r}"
+        raise VehicleError(
+            f"plan {plan.plan_id!r} fails re-verification: its path {where} "
+            f"(robustness {result.map_robustness:.4g} m) between or at its waypoints; it does not fly",
+            fix=again,
+            code="plan_not_verified",
+        )
+    return (
+        f"re-verified on the continuous path: robustness {result.robustness:.4g} on the spec, "
+        f"{result.map_robustness:.4g} m to the map's limits"
+    )
 
 
 def summary(plan: FlightPlan, backend: str, uri: str | None) -> tuple[str, float, str]:

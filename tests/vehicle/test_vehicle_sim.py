@@ -76,7 +76,7 @@ def test_geofence_and_speed_gates(settings: Settings, store: Store) -> None:
 def test_proposal_summarises_the_flight(plan_id: str, settings: Settings, store: Store) -> None:
     p = check_flight_gates(plan_id, "sim", settings=settings, store=store)
     assert p.duration_s == pytest.approx(4.0) and p.max_speed_mps == pytest.approx(1.0)
-    assert "tiny" in p.summary and len(p.checks_passed) == 3
+    assert "tiny" in p.summary and len(p.checks_passed) == 4  # + the re-verification
 
 
 def test_strong_wind_violation_names_the_subformula(
