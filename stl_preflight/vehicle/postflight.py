@@ -1,24 +1,30 @@
 """After landing: was the *flown* trajectory a model of the spec?
 
-1. **Resample** the telemetry on the spec's clock: the path began at vehicle time ``t0``
-   (``start_path``); step ``k`` is vehicle time ``t0 + k·time_step_s``; each state variable
-   is linearly interpolated between the two samples around it (``numpy.interp``). Steps
-   after the last sample are not invented: an aborted flight gives a shorter signal.
-2. **Robustness** of the ORIGINAL spec at step 0 (``stl.robustness``; the spec parsed
-   against the mission as at planning time). ``complete`` says whether the signal holds
-   the ``formula_horizon + 1`` samples that make it a verdict (windows past the end of a
-   short signal are clipped, see ``stl/robustness.py``).
+1. **The path as flown**: the telemetry from the start of the path (vehicle time ``t0``,
+   ``start_path``) to its planned end, at telemetry rate, joined by straight lines
+   (``Trajectory.piecewise_linear``); the value at mission time 0 is interpolated between
+   the samples around ``t0``. Nothing is resampled to steps and nothing is invented past
+   the last sample: an aborted flight gives a shorter path.
+2. **Robustness** of the ORIGINAL spec (the spec parsed against the mission as at
+   planning time) with the continuous-path monitor (``mission.pathcheck.check_path``,
+   the one the planner and the gates use): ``G`` bodies and ``U`` left sides hold along
+   the whole flown path, ``F`` at the steps ``k·time_step_s``; windows end at the
+   horizon. ``complete`` says whether the path covers every step the spec reads
+   (``min(formula_horizon, horizon_steps)``); a shorter one is not a verdict.
 3. **Violations**: the spec decomposed at the plan's level (same IDs as ``decompose_stl``
-   gave); each subformula with ``rho(t=0) < 0`` is reported with *when*: for ``G[a,b]φ`` the
-   first step in the window where ``φ`` fails, for ``F[a,b]φ`` / ``U`` the window end
-   (the deadline that passed). Active map obstacles the flight entered are reported as
-   ``map:<region>`` (the planner avoids them whatever the spec says).
-4. **Tracking error**: ``max_k ‖p_flown(k) − p_plan(k)‖`` over the resampled steps.
-5. **Picture**: planned (dashed) vs flown over the map.
+   gave); each subformula with ``rho < 0`` is reported with *when*: for ``G[a,b]φ`` the
+   start of the first step interval in the window where ``φ`` fails along the path, for
+   ``F[a,b]φ`` / ``U`` the window end (the deadline that passed). The map constraints
+   the flight broke are reported as ``map:<region>`` / ``map:workspace`` (the planner
+   keeps to them whatever the spec says).
+4. **Tracking error**: ``max ‖p_flown(t) − p_plan(t)‖`` over the telemetry samples of the
+   path, against the plan's continuous reference (``FlightPlan.reference``).
+5. **Picture**: planned (dashed, the continuous reference curve) vs flown over the map.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -26,9 +32,14 @@ from pathlib import Path
 
 import numpy as np
 
-from stl_preflight.stl.ast import Always, Eventually, Formula, Ref, Until
+from stl_preflight.stl.ast import Always, Eventually, Formula, Interval, Ref, TimeUnit, Until
+from stl_preflight.stl.continuous import Trajectory, path_robustness
 from stl_preflight.vehicle.base import FlightPlan, TelemetrySample
 from stl_preflight.vehicle.models import TelemetrySummary, Violation
+
+_NAMES = ("x", "y", "z", "vx", "vy", "vz")
+CURVE_POINTS_PER_SEGMENT = 24
+"""Points per waypoint segment when the planned curve is drawn."""
 
 
 @dataclass(frozen=True)
@@ -37,56 +48,69 @@ class PostflightResult:
     complete: bool
     violations: tuple[Violation, ...]
     summary: TelemetrySummary
-    signals: dict[str, np.ndarray] = field(repr=False)
+    signals: dict[str, np.ndarray] = field(repr=False)  # the flown path's samples, "t" included
     notes: tuple[str, ...] = ()
 
 
-def resample(
-    samples: Sequence[TelemetrySample], t0: float, dt: float, n_steps: int, names: Sequence[str]
-) -> dict[str, np.ndarray]:
-    """Signals at steps ``0..K`` (``K ≤ n_steps``) of the spec clock, from vehicle time ``t0``."""
-    ss = sorted(samples, key=lambda s: s.vehicle_time_s)
-    if not ss:
-        return {n: np.zeros(0) for n in names}
-    t = np.array([s.vehicle_time_s - t0 for s in ss])
-    last = t[-1]
-    k_max = min(n_steps, math.floor(last / dt + 1e-6))
-    if t[0] > dt * 0.5 or k_max < 0:
-        return {n: np.zeros(0) for n in names}
-    grid = np.arange(k_max + 1) * dt
-    return {
-        n: np.interp(grid, t, np.array([getattr(s, n) for s in ss], dtype=float)) for n in names
-    }
+def flown_path(
+    plan: FlightPlan, samples: Sequence[TelemetrySample], t0: float
+) -> Trajectory | None:
+    """The telemetry of the path as a piecewise-linear :class:`Trajectory` (step 1).
+
+    Samples are ordered by vehicle time (a repeated time keeps its last sample). None
+    when no sample lies within half a step of the path's start, or none after it.
+    """
+    dt = plan.mission.time_step_s
+    end = plan.duration_s
+    by_time: dict[float, TelemetrySample] = {}
+    for smp in samples:
+        by_time[smp.vehicle_time_s - t0] = smp
+    t_all = np.array(sorted(by_time))
+    if t_all.size == 0 or t_all[-1] <= 0 or t_all[0] > dt * 0.5:
+        return None
+    rows = np.array([[getattr(by_time[t], n) for n in _NAMES] for t in t_all], dtype=float)
+
+    def at(t: float) -> np.ndarray:  # np.interp holds the first value before the first sample
+        return np.array([np.interp(t, t_all, rows[:, j]) for j in range(len(_NAMES))])
+
+    inner = (t_all > 1e-9) & (t_all < end - 1e-9)
+    times = np.concatenate([[0.0], t_all[inner]])
+    table = np.vstack([at(0.0), rows[inner]])
+    if t_all[-1] >= end - 1e-9:  # flown to the planned end: close the path there
+        times, table = np.append(times, end), np.vstack([table, at(end)])
+    if times.size < 2:
+        return None
+    values = {n: table[:, j] for j, n in enumerate(_NAMES)}
+    return Trajectory.piecewise_linear(times, values, step_s=dt)
 
 
-def _first_violation_step(
-    f: Formula, signals: dict[str, np.ndarray], kw: dict[str, object], a: int, b: int
-) -> int | None:
-    from stl_preflight.stl.robustness import robustness
+def first_failure(body: Formula, traj: Trajectory, a: int, b: int) -> int | None:
+    """The first step ``k`` in ``[a, b]`` where ``body`` fails at ``k`` or along ``[k, k+1]``.
 
-    rho = robustness(f, signals, **kw)  # type: ignore[arg-type]
-    for k in range(a, min(b, rho.shape[0] - 1) + 1):
-        if rho[k] < 0:
+    ``G[0,1] body`` at step ``k`` is the body's minimum over ``[k, k+1]`` along the path;
+    at the window's last step only the sample counts (``G[0,0] body``).
+    """
+    kw = {"time_unit": "step", "horizon_steps": traj.last_step}
+    span = path_robustness(Always(Interval(0, 1), body), traj, **kw).values  # type: ignore[arg-type]
+    at = path_robustness(Always(Interval(0, 0), body), traj, **kw).values  # type: ignore[arg-type]
+    for k in range(max(a, 0), min(b, traj.last_step) + 1):
+        if at[k] < 0 or (k < b and span[k] < 0):
             return k
     return None
 
 
 def _when(
-    f: Formula,
-    signals: dict[str, np.ndarray],
-    kw: dict[str, object],
-    unit: str,
-    dt_s: float,
-    horizon: int,
+    f: Formula, traj: Trajectory, unit: TimeUnit, dt_s: float, horizon: int
 ) -> tuple[float | None, list[float] | None, str]:
     g = f
     while isinstance(g, Ref):
         g = g.body
     if isinstance(g, Always | Eventually | Until):
-        a, b = g.interval.to_steps(unit, dt_s, horizon)  # type: ignore[arg-type]
+        a, b = g.interval.to_steps(unit, dt_s, horizon)
+        b = min(b, horizon)
         window = [a * dt_s, b * dt_s]
         if isinstance(g, Always):
-            k = _first_violation_step(g.arg, signals, kw, a, b)
+            k = first_failure(g.arg, traj, a, b)
             return (None if k is None else k * dt_s), window, "first step where it failed"
         return b * dt_s, window, "not satisfied by the end of its window"
     return 0.0, None, "fails at the start"
@@ -96,42 +120,35 @@ def check_flight(
     plan: FlightPlan, samples: Sequence[TelemetrySample], t0: float
 ) -> PostflightResult:
     """Steps 1-4 of the module docstring."""
+    from stl_preflight.mission.geometry import set_size
+    from stl_preflight.mission.pathcheck import check_path, map_constraints
     from stl_preflight.mission.resolve import parse_for_mission
     from stl_preflight.stl.decompose import decompose
-    from stl_preflight.stl.robustness import formula_horizon, robustness_at
+    from stl_preflight.stl.robustness import formula_horizon
 
     m = plan.mission
     dt = m.time_step_s
-    n_steps = round(plan.duration_s / dt)
-    names = ["x", "y", "z", "vx", "vy", "vz"]
-    sig_all = resample(samples, t0, dt, n_steps, names)
-    n = sig_all["x"].shape[0]
-    summary = _summary(plan, samples, sig_all, n)
-    if n == 0:
-        return PostflightResult(
-            None, False, (), summary, sig_all, ("no telemetry during the path",)
-        )
-    signals = {v: sig_all[v] for v in m.state_vars}
+    traj = flown_path(plan, samples, t0)
+    summary = _summary(plan, samples, t0)
+    if traj is None:
+        empty = {n: np.zeros(0) for n in ("t", *_NAMES)}
+        return PostflightResult(None, False, (), summary, empty, ("no telemetry during the path",))
+    signals = {"t": traj.times, **{n: np.asarray(v) for n, v in traj.knots.items()}}
     spec = parse_for_mission(dict(plan.spec), m)
-    kw: dict[str, object] = {
-        "time_unit": spec.time_unit,
-        "time_step_s": dt,
-        "horizon_steps": m.horizon_steps,
-    }
-    rho = robustness_at(spec.formula, signals, 0, **kw)  # type: ignore[arg-type]
+    result = check_path(spec.formula, spec.time_unit, m, traj)
     need = formula_horizon(
         spec.formula, time_unit=spec.time_unit, time_step_s=dt, horizon_steps=m.horizon_steps
     )
-    complete = n >= need + 1
+    complete = traj.last_step >= min(need, m.horizon_steps)
     violations: list[Violation] = []
-    from stl_preflight.mission.geometry import set_size
-
     level = plan.level if plan.level in (0, 1, 2) else 1
     dec = decompose(spec, level, horizon_steps=m.horizon_steps, set_size=lambda f: set_size(f, m))
     for sub in dec.subformulas:
-        r = robustness_at(sub.formula, signals, 0, **kw)  # type: ignore[arg-type]
+        r = path_robustness(
+            sub.formula, traj, time_unit=spec.time_unit, horizon_steps=m.horizon_steps
+        ).value
         if r < 0:
-            t, window, note = _when(sub.formula, signals, kw, spec.time_unit, dt, m.horizon_steps)
+            t, window, note = _when(sub.formula, traj, spec.time_unit, dt, m.horizon_steps)
             violations.append(
                 Violation(
                     id=sub.id,
@@ -142,44 +159,40 @@ def check_flight(
                     note=note,
                 )
             )
-    violations.extend(_map_incursions(plan, signals, kw))
-    return PostflightResult(float(rho), complete, tuple(violations), summary, sig_all)
-
-
-def _map_incursions(
-    plan: FlightPlan, signals: dict[str, np.ndarray], kw: dict[str, object]
-) -> list[Violation]:
-    from stl_preflight.mission.geometry import region_formula
-    from stl_preflight.stl.robustness import robustness
-
-    m = plan.mission
-    out = []
-    for region in m.obstacles():
-        f = region_formula(region, m.state_vars)
-        rho = robustness(f, signals, **kw)  # type: ignore[arg-type]
-        inside = [k for k in range(rho.shape[0]) if rho[k] > 0 and m.is_active(region, k)]
-        if inside:
-            out.append(
-                Violation(
-                    id=f"map:{region.name}",
-                    text=f"!{region.name} (map obstacle)",
-                    robustness=-float(max(rho[inside])),
-                    time_s=inside[0] * m.time_step_s,
-                    note=f"inside the active obstacle at {len(inside)} step(s)",
-                )
+    flown = traj.held_to_next_step()
+    for name, f in map_constraints(m, flown.last_step):
+        if result.map_values.get(name, 0.0) >= 0 or any(v.id == f"map:{name}" for v in violations):
+            continue
+        value = path_robustness(f, flown, time_unit="step").value
+        if value >= 0 or not isinstance(f, Always):
+            continue
+        a, b = f.interval.to_steps("step", dt, flown.last_step)
+        k = first_failure(f.arg, flown, a, b)
+        text = "inside the workspace" if name == "workspace" else f"!{name} (map obstacle)"
+        note = (
+            f"left the workspace by {-value:.3g} m"
+            if name == "workspace"
+            else f"entered the active obstacle, {-value:.3g} m deep"
+        )
+        violations.append(
+            Violation(
+                id=f"map:{name}",
+                text=text,
+                robustness=float(result.map_values[name]),
+                time_s=None if k is None else k * dt,
+                note=note,
             )
-    return out
+        )
+    return PostflightResult(result.robustness, complete, tuple(violations), summary, signals)
 
 
-def _summary(
-    plan: FlightPlan, samples: Sequence[TelemetrySample], sig: dict[str, np.ndarray], n: int
-) -> TelemetrySummary:
+def _summary(plan: FlightPlan, samples: Sequence[TelemetrySample], t0: float) -> TelemetrySummary:
+    on_path = [smp for smp in samples if -1e-9 <= smp.vehicle_time_s - t0 <= plan.duration_s + 1e-9]
     err = None
-    if n:
-        wps = plan.waypoints
+    if on_path:
         err = max(
-            math.dist((sig["x"][k], sig["y"][k], sig["z"][k]), wps[min(k, len(wps) - 1)].pos)
-            for k in range(n)
+            math.dist((smp.x, smp.y, smp.z), plan.reference(smp.vehicle_time_s - t0)[0])
+            for smp in on_path
         )
     last = samples[-1] if samples else None
     bats = [s.battery_fraction for s in samples if s.battery_fraction is not None]
@@ -190,6 +203,20 @@ def _summary(
         final_position=None if last is None else [last.x, last.y, last.z],
         min_battery_fraction=min(bats) if bats else None,
     )
+
+
+def planned_curve(plan: FlightPlan) -> tuple[np.ndarray, np.ndarray]:
+    """The planned path as flown between waypoints (``FlightPlan.reference``), not its chords."""
+    wps = plan.waypoints
+    t = np.concatenate(
+        [
+            np.linspace(a.t_s, b.t_s, CURVE_POINTS_PER_SEGMENT, endpoint=False)
+            for a, b in itertools.pairwise(wps)
+        ]
+        + [np.array([wps[-1].t_s])]
+    )
+    pts = [plan.reference(float(tm - wps[0].t_s))[0] for tm in t]
+    return np.array([p[0] for p in pts]), np.array([p[1] for p in pts])
 
 
 def draw_flight(
@@ -215,13 +242,13 @@ def draw_flight(
             ws = plan.mission.workspace
             ax.set_xlim(*ws.x)
             ax.set_ylim(*ws.y)
+        curve = planned_curve(plan)
+        ax.plot(curve[0], curve[1], "--", color="tab:blue", label="planned")
         ax.plot(
             [w.x for w in plan.waypoints],
             [w.y for w in plan.waypoints],
-            "--",
+            ".",
             color="tab:blue",
-            marker=".",
-            label="planned",
         )
         path_samples = [s for s in samples if s.vehicle_time_s >= t0 - 1e-9]
         if path_samples:

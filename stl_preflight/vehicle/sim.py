@@ -6,7 +6,9 @@ with the mission's vehicle dynamics, integrated with a fixed step ``dt = 0.01 s`
 
 * double integrator: ``a = sat_A(a_ref + kp (p_ref − p) + kd (v_ref − v)) + d(t)``,
   ``v ← sat_V(v + a dt)``, ``p ← p + v dt`` with ``|a| ≤ max_accel`` (``A``), ``|v| ≤ max_speed``
-  (``V``), ``kp = 4 s⁻²``, ``kd = 4 s⁻¹``. Wind ``w`` pushes with ``d = w / τ + n``, ``τ = 1 s``
+  (``V``), ``kp = 4 s⁻²``, ``kd = 4 s⁻¹``. The bounds have the mission's shape
+  (``vehicle.speed_limit`` / ``accel_limit``): ``norm`` scales the horizontal vector onto
+  the disc, ``per_axis`` clips each component; a wind ``w`` may add ``|w|`` to the speed. Wind ``w`` pushes with ``d = w / τ + n``, ``τ = 1 s``
   (the drag a wind of ``w`` exerts on a vehicle at rest), so a wind stronger than the
   acceleration budget wins.
 * single integrator: ``v = sat_V(v_ref + kp (p_ref − p)) + w + n``, ``p ← p + v dt`` with
@@ -252,15 +254,24 @@ class SimBackend:
             (pr, vr) = self._plan.reference(tm)
             (_, vr2) = self._plan.reference(tm + DT_S)
             ar = ((vr2[0] - vr[0]) / DT_S, (vr2[1] - vr[1]) / DT_S, (vr2[2] - vr[2]) / DT_S)
-            self._horizontal(pr, vr, ar, v.is_double, v.max_speed, v.accel)
+            self._horizontal(
+                pr, vr, ar, v.is_double, v.max_speed, v.accel, (v.speed_limit, v.accel_limit)
+            )
             self._vertical(pr[2])
         elif self.phase in ("takeoff", "hold", "land"):
             tgt = self._target
             speed = v.max_speed if v is not None else 1.0
             accel = v.accel if v is not None else 0.5
             double = v.is_double if v is not None else True
+            shapes = (v.speed_limit, v.accel_limit) if v is not None else ("norm", "norm")
             self._horizontal(
-                (tgt[0], tgt[1], tgt[2]), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), double, speed, accel
+                (tgt[0], tgt[1], tgt[2]),
+                (0.0, 0.0, 0.0),
+                (0.0, 0.0, 0.0),
+                double,
+                speed,
+                accel,
+                shapes,
             )
             self._vertical(tgt[2])
             if self.phase == "land" and self.p[2] <= 0.01:
@@ -301,26 +312,48 @@ class SimBackend:
         return d.link_loss_at_s <= tm < d.link_loss_at_s + d.link_loss_s
 
     def _horizontal(
-        self, pr: Vec3, vr: Vec3, ar: Vec3, double: bool, vmax: float, amax: float
+        self,
+        pr: Vec3,
+        vr: Vec3,
+        ar: Vec3,
+        double: bool,
+        vmax: float,
+        amax: float,
+        shapes: tuple[str, str] = ("norm", "norm"),
     ) -> None:
         d = self.disturbance
         airborne = self.p[2] > 0.05 or self.phase == "takeoff"
-        for i in (0, 1):
-            wind = d.wind_mps[i] if airborne else 0.0
-            noise = (
-                float(self._rng.normal(0.0, d.noise_std)) if d.noise_std > 0 and airborne else 0.0
-            )
-            if double:
-                u = ar[i] + 4.0 * (pr[i] - self.p[i]) + 4.0 * (vr[i] - self.v[i])
-                u = min(max(u, -amax), amax)
-                a = u + wind / WIND_TAU_S + noise
-                self.v[i] = min(max(self.v[i] + a * DT_S, -vmax - abs(wind)), vmax + abs(wind))
+        wind = [d.wind_mps[i] if airborne else 0.0 for i in (0, 1)]
+        noise = [
+            float(self._rng.normal(0.0, d.noise_std)) if d.noise_std > 0 and airborne else 0.0
+            for _ in (0, 1)
+        ]
+        speed_shape, accel_shape = shapes
+        if double:
+            u = [ar[i] + 4.0 * (pr[i] - self.p[i]) + 4.0 * (vr[i] - self.v[i]) for i in (0, 1)]
+            u = _saturate(u, amax, accel_shape)
+            v = [self.v[i] + (u[i] + wind[i] / WIND_TAU_S + noise[i]) * DT_S for i in (0, 1)]
+            # the bound holds for the vehicle's own motion; a wind of |w| may add to it
+            if speed_shape == "norm":
+                v = _saturate(v, vmax + math.hypot(wind[0], wind[1]), "norm")
             else:
-                u = min(max(vr[i] + 2.0 * (pr[i] - self.p[i]), -vmax), vmax)
-                self.v[i] = u + wind + noise
+                v = [min(max(v[i], -vmax - abs(wind[i])), vmax + abs(wind[i])) for i in (0, 1)]
+            self.v[0], self.v[1] = v
+        else:
+            u = _saturate([vr[i] + 2.0 * (pr[i] - self.p[i]) for i in (0, 1)], vmax, speed_shape)
+            self.v[0], self.v[1] = (u[i] + wind[i] + noise[i] for i in (0, 1))
+        for i in (0, 1):
             self.p[i] += self.v[i] * DT_S
 
     def _vertical(self, z_ref: float) -> None:
         vz = min(max(2.0 * (z_ref - self.p[2]), -CLIMB_MPS), CLIMB_MPS)
         self.v[2] = vz
         self.p[2] = max(0.0, self.p[2] + vz * DT_S)
+
+
+def _saturate(u: list[float], limit: float, shape: str) -> list[float]:
+    """``u`` within the bound: scaled onto the disc of radius ``limit`` (norm) or clipped per axis."""
+    if shape == "norm":
+        size = math.hypot(u[0], u[1])
+        return u if size <= limit else [c * limit / size for c in u]
+    return [min(max(c, -limit), limit) for c in u]
