@@ -229,6 +229,14 @@ class Trajectory:
             out[name] = np.where(on_knot, knot[np.clip(j, 0, None)], poly)
         return out
 
+    def dense(self, per_segment: int = 24) -> tuple[Array, dict[str, Array]]:
+        """``(t, signals)`` at ``per_segment`` evenly spaced times in every segment and the end
+        (to draw the curve rather than its chords)."""
+        h = np.diff(self.times)
+        frac = np.arange(per_segment) / per_segment
+        t = np.append((self.times[:-1, None] + h[:, None] * frac[None, :]).ravel(), self.end_s)
+        return t, self.at(t)
+
     def step_signals(self) -> dict[str, Array]:
         """The signals at steps ``0..K`` (what ``F`` and the step semantics read)."""
         return self.at(np.arange(self.last_step + 1) * self.step_s)

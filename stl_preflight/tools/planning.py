@@ -322,8 +322,7 @@ def _pictures(
     def track(label: str, a: Attempt) -> Track | None:
         if a.x is None:
             return None
-        s = a.problem.states(a.x)
-        return Track(label, s[:, 0], s[:, 1], a.problem.substeps)
+        return Track.of_plan(label, a.problem, a.x, m)
 
     tracks = [t for t in (track("plan", attempt),) if t is not None]
     out = [

@@ -24,7 +24,6 @@
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -206,17 +205,9 @@ def _summary(plan: FlightPlan, samples: Sequence[TelemetrySample], t0: float) ->
 
 
 def planned_curve(plan: FlightPlan) -> tuple[np.ndarray, np.ndarray]:
-    """The planned path as flown between waypoints (``FlightPlan.reference``), not its chords."""
-    wps = plan.waypoints
-    t = np.concatenate(
-        [
-            np.linspace(a.t_s, b.t_s, CURVE_POINTS_PER_SEGMENT, endpoint=False)
-            for a, b in itertools.pairwise(wps)
-        ]
-        + [np.array([wps[-1].t_s])]
-    )
-    pts = [plan.reference(float(tm - wps[0].t_s))[0] for tm in t]
-    return np.array([p[0] for p in pts]), np.array([p[1] for p in pts])
+    """The planned path as flown between waypoints (``FlightPlan.path``), not its chords."""
+    _, sig = plan.path().dense(CURVE_POINTS_PER_SEGMENT)
+    return sig["x"], sig["y"]
 
 
 def draw_flight(

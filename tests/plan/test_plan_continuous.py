@@ -8,12 +8,15 @@ curve (positions computed here from the states and inputs, 2,000 points per step
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from stl_preflight.config import Settings
 from stl_preflight.mission.geometry import region_formula
 from stl_preflight.mission.loader import load_mission
+from stl_preflight.plan.pictures import Track, render_plan_png
 from stl_preflight.plan.planner import plan_pieces
 from stl_preflight.stl.robustness import robustness
 from stl_preflight.store import Store
@@ -44,7 +47,9 @@ def dense_map_margin(mission_name: str, states: np.ndarray, inputs: np.ndarray, 
 
 
 @pytest.mark.slow
-def test_school_bus_max_robustness_plan_is_judged_on_its_curve(settings: Settings) -> None:
+def test_school_bus_max_robustness_plan_is_judged_on_its_curve(
+    settings: Settings, tmp_path: Path
+) -> None:
     from stl_preflight.mission.resolve import parse_for_mission
 
     m = load_mission("school-bus")
@@ -62,6 +67,26 @@ def test_school_bus_max_robustness_plan_is_judged_on_its_curve(settings: Setting
     assert attempt.map_robustness <= dense + 1e-9
     assert dense - attempt.map_robustness <= 1.0 * 30 / 2000 / 2 + 1e-9
     assert attempt.verified == (dense >= -1e-6 and attempt.robustness >= -1e-6)
+    # the picture draws that curve, not the chords between the samples
+    track = Track.of_plan("plan", attempt.problem, attempt.x, m)
+    assert track.curve is not None
+    curve_margin = min(
+        float(np.min(track.curve[0] - m.workspace.x[0])),
+        float(np.min(m.workspace.x[1] - track.curve[0])),
+        float(np.min(track.curve[1] - m.workspace.y[0])),
+        float(np.min(m.workspace.y[1] - track.curve[1])),
+    )
+    chord_margin = min(
+        float(np.min(track.x - m.workspace.x[0])),
+        float(np.min(m.workspace.x[1] - track.x)),
+        float(np.min(track.y - m.workspace.y[0])),
+        float(np.min(m.workspace.y[1] - track.y)),
+    )
+    assert chord_margin >= -1e-6  # the samples stay on the map ...
+    if attempt.map_robustness < -0.1:  # ... the drawn curve shows where the path does not
+        assert curve_margin < -0.1
+    png = render_plan_png(m, [track], tmp_path / "plan.png", "school-bus")
+    assert png.is_file() and png.stat().st_size > 1000
 
 
 @pytest.mark.slow

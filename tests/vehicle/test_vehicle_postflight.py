@@ -50,10 +50,10 @@ def test_corner_cut_between_waypoints_is_seen_in_the_plan_and_in_the_flight() ->
     assert planned.map_values["o"] == pytest.approx(-0.25)  # the analytic depth
     samples, t0 = fly(plan)
     result = check_flight(plan, samples, t0)
-    # the flown path is read at telemetry rate: the corner is crossed between two
-    # mission steps (t = 2 s .. 4 s), where a check at the steps saw nothing
+    # the flown path is read at telemetry rate: the corner is crossed at t = 1 s, between
+    # mission steps 0 and 1 (t = 0 s and 2 s), where a check at the steps saw nothing
     ids = [v.id for v in result.violations]
-    assert ids == ["map:o"]
+    assert ids == ["map:o"] and result.violations[0].time_s == 0.0
     err = result.summary.max_tracking_error_m
     assert err is not None and err < 0.1
     flown_depth = result.violations[0].robustness
