@@ -53,7 +53,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from stl_preflight.errors import PreflightError
+from stl_preflight.errors import PreflightError, SpecError
 from stl_preflight.stl.ast import (
     And,
     BinOp,
@@ -71,7 +71,8 @@ from stl_preflight.stl.ast import (
     linear_form,
     unref,
 )
-from stl_preflight.stl.robustness import _evaluate
+from stl_preflight.stl.evaluate import predicate_margin
+from stl_preflight.stl.robustness import evaluate_robustness
 
 Array = NDArray[np.float64]
 
@@ -487,7 +488,7 @@ class _Between:
         for conj in _conjuncts(root):
             ids = _leaf_ids(conj)
             if any(leaves[i].predicate is not None for i in ids):
-                np.minimum(seg_min, self._dense(conj, leaves), out=seg_min)
+                np.minimum(seg_min, self._dense(conj, leaves, ids), out=seg_min)
             else:
                 np.minimum(seg_min, self._exact(conj, leaves, ids), out=seg_min)
         out = np.full(self.n_steps, np.inf)
@@ -497,8 +498,6 @@ class _Between:
 
     def _missing(self, name: str) -> PreflightError:
         present = ", ".join(sorted(self.coeffs)) or "none"
-        from stl_preflight.errors import SpecError
-
         return SpecError(
             f"the formula reads the variable {name!r}, which the trajectory does not have "
             f"(signals present: {present})",
@@ -542,7 +541,7 @@ class _Between:
             out[sl] = np.min(np.broadcast_to(_combine(node, vals), tau[sl].shape), axis=1)
         return out
 
-    def _dense(self, node: _Node, leaves: list[_Leaf]) -> Array:
+    def _dense(self, node: _Node, leaves: list[_Leaf], ids: list[int]) -> Array:
         """Lower bound by interval arithmetic on sub-pieces; records the gap to the samples."""
         self.exact = False
         h = self.length
@@ -559,11 +558,10 @@ class _Between:
             vs = np.where(inside, _poly_eval(c, np.where(inside, st, a)), va)
             rng[name] = (np.minimum.reduce([va, vb, vs]), np.maximum.reduce([va, vb, vs]))
             pts[name] = _poly_eval(c, grid)
-        lo_vals: list[Array] = []
-        pt_vals: list[Array] = []
-        from stl_preflight.stl.evaluate import predicate_margin
-
-        for leaf in leaves:
+        lo_vals: list[Array] = [np.zeros(0)] * len(leaves)  # filled for this conjunct's leaves
+        pt_vals: list[Array] = [np.zeros(0)] * len(leaves)
+        for i in ids:
+            leaf = leaves[i]
             if leaf.predicate is not None:
                 p = leaf.predicate
                 for name in expr_vars(p.lhs) | expr_vars(p.rhs):
@@ -582,8 +580,8 @@ class _Between:
                 ends = (_poly_eval(c, a), _poly_eval(c, b))
                 mid = np.where(inside, _poly_eval(c, np.where(inside, st, a)), ends[0])
                 lo = np.minimum.reduce([ends[0], ends[1], mid])
-            lo_vals.append(np.broadcast_to(lo, a.shape))
-            pt_vals.append(np.broadcast_to(pv, grid.shape))
+            lo_vals[i] = np.broadcast_to(lo, a.shape)
+            pt_vals[i] = np.broadcast_to(pv, grid.shape)
         lower = np.min(np.broadcast_to(_combine(node, lo_vals), a.shape), axis=1)
         sampled = np.min(np.broadcast_to(_combine(node, pt_vals), grid.shape), axis=1)
         gap = sampled - lower
@@ -630,7 +628,7 @@ def path_robustness(
     cut = traj.truncated(horizon * traj.step_s)
     index, length, coeffs = cut.pieces()
     hook = _Between(index, length, coeffs, cut.last_step)
-    values = _evaluate(
+    values = evaluate_robustness(
         f,
         cut.step_signals(),
         time_unit=time_unit,

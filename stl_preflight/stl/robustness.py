@@ -324,12 +324,12 @@ def robustness(
     A variable the trajectory lacks raises :class:`SpecError` naming it and the signals
     present. Division by zero follows IEEE (``±inf``/``nan``) without warnings.
     """
-    return _evaluate(
+    return evaluate_robustness(
         f, signals, time_unit=time_unit, time_step_s=time_step_s, horizon_steps=horizon_steps
     )
 
 
-def _evaluate(
+def evaluate_robustness(
     f: Formula,
     signals: Mapping[str, object],
     *,

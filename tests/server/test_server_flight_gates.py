@@ -27,6 +27,8 @@ MISSION: dict[str, Any] = {
         "model": "double_integrator",
         "max_speed": 1.0,
         "max_accel": 1.0,
+        "speed_limit": "per_axis",  # the hand-made plan flies the diagonal at 1 m/s per axis
+        "accel_limit": "per_axis",
         "flight_altitude_m": 0.5,
     },
     "start": {"x": 0.5, "y": 0.5},
