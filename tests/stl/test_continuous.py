@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -189,3 +190,47 @@ def test_bad_trajectories_are_refused() -> None:
         Trajectory.zoh([0, 1, 1], {"x": [0, 1, 2]}, double=False, step_s=1.0)
     with pytest.raises(PreflightError, match="non-finite"):
         Trajectory.zoh([0, 1], {"x": [0, float("nan")]}, double=False, step_s=1.0)
+
+
+def test_g_nested_under_f_is_checked_along_its_own_window() -> None:
+    # segment 0 cuts the box's corner (depth 0.25), segment 1 runs clear of it at 1 m
+    traj = Trajectory.zoh(
+        [0, 1, 2], {"x": [3, 5, 5], "y": [2.5, 4.5, 6.5]}, double=False, step_s=1.0
+    )
+    clear = G(Not(box(1, 4, 3, 5)), 0, 1)
+    # F[0,1] G[0,1] !o: at t = 0 the G window [0, 1] holds the cut (-0.25); at t = 1 the
+    # window [1, 2] is clear, its minimum 1.0 at (5, 4.5) .. (5, 6.5) (x - 4 = 1)
+    assert path_robustness(clear, traj, horizon_steps=2).values[0] == pytest.approx(-0.25)
+    nested = Eventually(Interval(0, 1), clear)
+    assert path_robustness(nested, traj, horizon_steps=2).value == pytest.approx(1.0)
+    only_first = Eventually(Interval(0, 0), clear)
+    assert path_robustness(only_first, traj, horizon_steps=2).value == pytest.approx(-0.25)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(st.tuples(st.floats(-4, 4), st.floats(-4, 4)), min_size=2, max_size=4),
+    st.floats(0.3, 2.0),
+)
+def test_nonlinear_bound_contains_the_closed_form_minimum(
+    points: list[tuple[float, float]], radius: float
+) -> None:
+    # keep out of the disc x² + y² <= r²: along straight segments the true minimum of
+    # x² + y² - r² is the squared distance from the origin to the polyline, minus r²
+    disc = Predicate(BinOp("+", BinOp("^", X, Num(2)), BinOp("^", Y, Num(2))), ">=", Num(radius**2))
+    n = len(points)
+    traj = Trajectory.zoh(
+        np.arange(n, dtype=float),
+        {"x": [p[0] for p in points], "y": [p[1] for p in points]},
+        double=False,
+        step_s=1.0,
+    )
+    best = math.inf
+    for (ax, ay), (bx, by) in itertools.pairwise(points):
+        dx, dy = bx - ax, by - ay
+        length2 = dx * dx + dy * dy
+        s = 0.0 if length2 == 0 else min(1.0, max(0.0, -(ax * dx + ay * dy) / length2))
+        best = min(best, (ax + s * dx) ** 2 + (ay + s * dy) ** 2)
+    truth = best - radius**2
+    result = path_robustness(G(disc), traj, horizon_steps=n - 1)
+    assert result.value <= truth + 1e-9 <= result.value + result.error_bound + 2e-9
