@@ -5,7 +5,8 @@ nothing moves (no link is opened before gate 4):
 
 1. the plan exists (``NotFoundError``) and the robustness monitor verified it;
 2. it stays inside the geofence (workspace, altitude band) and within the speed and
-   acceleration limits of the vehicle and the backend;
+   acceleration limits of the vehicle and the backend, and it is re-verified on the
+   continuous path it will fly (``vehicle.gates.check_path``: the stored spec and mission);
 3. confirmation: ``confirm`` must be True. The server asks the person through MCP
    elicitation where the client declares it and then passes ``confirm=True``; other
    clients must pass it explicitly after showing ``check_flight_gates``' summary;

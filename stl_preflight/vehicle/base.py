@@ -253,7 +253,9 @@ class FlightPlan:
         if isinstance(level, bool) or not isinstance(level, int):
             raise refuse(f"level is {level!r}, not an integer")
         rho = record.get("robustness")
-        if rho is not None and (isinstance(rho, bool) or not isinstance(rho, int | float)):
+        if rho is not None and (
+            isinstance(rho, bool) or not isinstance(rho, int | float) or math.isnan(rho)
+        ):
             raise refuse(f"robustness is {rho!r}, not a number")
         spec = record.get("spec") or {}
         if not isinstance(spec, Mapping):
