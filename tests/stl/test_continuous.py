@@ -234,3 +234,35 @@ def test_nonlinear_bound_contains_the_closed_form_minimum(
     truth = best - radius**2
     result = path_robustness(G(disc), traj, horizon_steps=n - 1)
     assert result.value <= truth + 1e-9 <= result.value + result.error_bound + 2e-9
+
+
+@settings(max_examples=150, deadline=None)
+@given(zoh_case(), st.integers(0, 4), st.integers(0, 2), st.integers(0, 4), st.floats(0.2, 2))
+def test_until_equals_its_brute_force_definition(
+    case: tuple[Trajectory, Formula, float], a: int, extra: int, at: int, half: float
+) -> None:
+    # φ1 U[a,b] φ2 at 0 = max over steps k in [a, b] of min(φ2 at k, min of φ1 over [0, kΔ]);
+    # the goal φ2 is a box around the path's position at one step, so the left side decides
+    traj, avoid, speed = case
+    body = avoid.arg  # type: ignore[union-attr]
+    k_last = traj.last_step
+    centre = traj.step_signals()
+    gx, gy = centre["x"][min(at, k_last)], centre["y"][min(at, k_last)]
+    goal = box(gx - half, gx + half, gy - half, gy + half)
+    b = a + extra
+    f = Until(Interval(a, b), body, goal)
+    got = path_robustness(f, traj, horizon_steps=k_last).value
+    dense_n = 1000  # points per step
+    t = np.linspace(0, k_last * traj.step_s, k_last * dense_n + 1)
+    r1 = robustness(body, traj.at(t), horizon_steps=1)
+    r2 = robustness(goal, traj.step_signals(), horizon_steps=1)
+    prefix = np.minimum.accumulate(r1)
+    best = -math.inf
+    for k in range(a, min(b, k_last) + 1):
+        best = max(best, min(r2[k], prefix[k * dense_n]))
+    grid_error = speed * (traj.step_s / dense_n) / 2
+    if math.isinf(best):
+        assert got == best
+    else:
+        assert got <= best + 1e-9
+        assert best - got <= grid_error + 1e-9
