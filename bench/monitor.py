@@ -9,7 +9,8 @@ the planner of this branch) is judged three ways:
   step (a brute-force baseline: it approaches the continuous value from above, with an
   error of at most ``max speed × step / (2 · dense)`` for unit-normal predicates).
 
-The table shows each verdict and time (median of ``--repeat`` runs). The continuous value
+The table shows each verdict and time (median of ``--repeat`` runs); a last row times the
+post-flight size (30 minutes of telemetry at 20 Hz, 36,001 samples). The continuous value
 must be ``<=`` the dense one and within its grid error; the run exits 1 otherwise.
 
     .venv/bin/python bench/monitor.py [--dense 2000] [--repeat 5]
@@ -104,6 +105,26 @@ def case(m: Mission, formula: Formula, objective: str, dense: int, repeat: int) 
     }
 
 
+def telemetry_case(m: Mission, formula: Formula, repeat: int) -> dict[str, Any]:
+    """The post-flight size: 30 minutes of telemetry at 20 Hz (a seeded random walk)."""
+    from stl_preflight.stl.continuous import Trajectory
+
+    n = 36001
+    t = np.arange(n) * 0.05
+    rng = np.random.default_rng(0)
+    x = np.clip(5 + np.cumsum(rng.normal(0, 0.01, n)), 0, 10)
+    y = np.clip(5 + np.cumsum(rng.normal(0, 0.01, n)), 0, 10)
+    values = {"x": x, "y": y, "vx": np.gradient(x, t), "vy": np.gradient(y, t)}
+    traj = Trajectory.piecewise_linear(t, values, step_s=m.time_step_s)
+    cont, t_c = _timed(lambda: check_path(formula, "step", m, traj), repeat)
+    return {
+        "case": "telemetry 30 min @ 20 Hz",
+        "continuous_spec_rho": round(cont.robustness, 4),
+        "continuous_map_rho": round(cont.map_robustness, 4),
+        "continuous_s": round(t_c, 4),
+    }
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--dense", type=int, default=2000)
@@ -113,6 +134,7 @@ def main() -> int:
     spec = parse_for_mission(SPEC, m)
     rows = [case(m, spec.formula, objective, args.dense, args.repeat) for objective in OBJECTIVES]
     bad = any(r.get("agree") is False for r in rows)
+    rows.append(telemetry_case(m, spec.formula, max(1, args.repeat // 2)))
     head = list(rows[0])
     print(" | ".join(head))
     for r in rows:
