@@ -194,9 +194,14 @@ def check_path(plan: FlightPlan) -> str:
             fix=again,
             code="plan_not_verified",
         )
+    how = (
+        "exact"
+        if result.exact
+        else f"certified lower bounds, within {result.error_bound:.3g} of the true values"
+    )
     return (
         f"re-verified on the continuous path: robustness {result.robustness:.4g} on the spec, "
-        f"{result.map_robustness:.4g} m to the map's limits"
+        f"{result.map_robustness:.4g} m to the map's limits ({how})"
     )
 
 

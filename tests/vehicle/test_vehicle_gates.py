@@ -170,3 +170,36 @@ def test_acceleration_bound_is_the_norm_by_default() -> None:
         check_speeds(FlightPlan.from_record("p-acc", record(m, wps)), "sim")
     m["vehicle"]["accel_limit"] = "per_axis"
     check_speeds(FlightPlan.from_record("p-acc2", record(m, wps)), "sim")
+
+
+def test_gate_reverification_reproduces_the_planners_verdict(
+    settings: Settings, store: Store
+) -> None:
+    # a convex map and a single integrator: the planner's plan is safe between samples,
+    # and the gate, reading the stored record, must find the planner's own numbers
+    from stl_preflight.tools.planning import plan_mission
+
+    m = {
+        "name": "open",
+        "workspace": {"x": [0, 10], "y": [0, 10]},
+        "time_step_s": 1.0,
+        "horizon_steps": 10,
+        "vehicle": {"model": "single_integrator", "max_speed": 1.0},
+        "start": {"x": 1, "y": 1},
+        "regions": [{"name": "g", "box": [6, 7, 5, 6], "role": "goal"}],
+    }
+    spec = {"stl_formula": "F[0,10] g & G[0,10] (y <= 8)", "atomic_predicates": {}}
+    result = plan_mission(
+        spec, m, settings=settings, store=store, substeps=2, pictures=False, time_limit_s=20
+    )
+    assert result.status == "planned" and result.plan_id, result.message
+    rec = store.get("plan", result.plan_id)
+    plan = FlightPlan.from_record(result.plan_id, rec)
+    assert "re-verified" in check_path(plan)
+    from stl_preflight.mission.pathcheck import check_path as path_check
+    from stl_preflight.mission.resolve import parse_for_mission
+
+    parsed = parse_for_mission(spec, plan.mission)
+    again = path_check(parsed.formula, parsed.time_unit, plan.mission, plan.path())
+    assert again.robustness == pytest.approx(rec["robustness"], abs=1e-9)
+    assert again.map_robustness == pytest.approx(rec["map_robustness"], abs=1e-9)
