@@ -159,8 +159,9 @@ def check_path(plan: FlightPlan) -> str:
 
     The stored spec is parsed against the stored mission (validated again by
     ``FlightPlan.from_record``) and judged with the map constraints by the same monitor
-    the planner used. Refuses (``VehicleError``) a spec that no longer parses, a record
-    whose waypoints are not a path of the vehicle model, and any negative robustness.
+    the planner used. Refuses (``VehicleError``) a spec that no longer parses, a path that
+    runs past the end of the flight (``horizon_steps``), a record whose waypoints are not a
+    path of the vehicle model, and any negative robustness.
     """
     from stl_preflight.errors import PreflightError
     from stl_preflight.mission.pathcheck import check_path as path_check
@@ -175,8 +176,17 @@ def check_path(plan: FlightPlan) -> str:
             fix="plan the mission again with plan_mission and fly the new plan_id",
             code="plan_not_verified",
         ) from exc
-    result = path_check(spec.formula, spec.time_unit, plan.mission, plan.path())
     again = "plan the mission again with plan_mission and fly the new plan_id"
+    m = plan.mission
+    end_s = m.horizon_steps * m.time_step_s
+    if plan.duration_s > end_s * (1 + 1e-9) + 1e-9:
+        raise VehicleError(
+            f"plan {plan.plan_id!r} runs for {plan.duration_s:g} s, past the end of the flight "
+            f"at step {m.horizon_steps} ({end_s:g} s, the mission's horizon_steps); it does not fly",
+            fix=again,
+            code="plan_not_verified",
+        )
+    result = path_check(spec.formula, spec.time_unit, m, plan.path())
     if result.robustness < -ACCEPT_TOL:
         raise VehicleError(
             f"plan {plan.plan_id!r} fails re-verification: robustness {result.robustness:.4g} "

@@ -129,6 +129,15 @@ def test_odd_records_are_refused_before_anything_moves(
     assert store.list_ids("flight") == []
 
 
+def test_a_plan_that_runs_past_the_horizon_does_not_fly() -> None:
+    # the mission's flight ends at step 2 (4 s); one more waypoint at 6 s is past it
+    off = mission()
+    off["regions"][0]["active"] = []
+    wps = [*CORNER, {**CORNER[-1], "t_s": 6.0}]
+    with pytest.raises(VehicleError, match=r"runs for 6 s, past the end of the flight at step 2"):
+        check_path(FlightPlan.from_record("p-long", record(off, wps)))
+
+
 def test_waypoints_that_are_not_a_path_of_the_vehicle_are_refused() -> None:
     # position jumps 1 m further than the stored velocity allows
     wps = [dict(w) for w in CORNER]
