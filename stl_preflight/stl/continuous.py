@@ -286,7 +286,9 @@ class Trajectory:
         steps = np.arange(k_end + 1) * self.step_s
         inner = self.times[(self.times > tol) & (self.times < end - tol)]
         # drop step times that coincide with a breakpoint
-        near = np.abs(steps[:, None] - self.times[None, :]).min(axis=1) <= tol
+        at = np.clip(np.searchsorted(self.times, steps), 1, self.times.shape[0] - 1)
+        gap = np.minimum(np.abs(self.times[at] - steps), np.abs(self.times[at - 1] - steps))
+        near = gap <= tol
         cuts = np.unique(np.concatenate([steps[~near], inner, [0.0, end]]))
         start, length = cuts[:-1], np.diff(cuts)
         seg = np.clip(np.searchsorted(self.times, start + tol, side="right") - 1, 0, None)
