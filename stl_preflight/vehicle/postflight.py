@@ -83,16 +83,31 @@ def flown_path(
     return Trajectory.piecewise_linear(times, values, step_s=dt)
 
 
-def first_failure(body: Formula, traj: Trajectory, a: int, b: int) -> int | None:
+def first_failure(
+    body: Formula,
+    traj: Trajectory,
+    a: int,
+    b: int,
+    *,
+    time_unit: TimeUnit = "step",
+    horizon: int | None = None,
+) -> int | None:
     """The first step ``k`` in ``[a, b]`` where ``body`` fails at ``k`` or along ``[k, k+1]``.
 
     ``G[0,1] body`` at step ``k`` is the body's minimum over ``[k, k+1]`` along the path;
-    at the window's last step only the sample counts (``G[0,0] body``).
+    at the window's last step only the sample counts (``G[0,0] body``). ``time_unit`` is
+    the unit of the body's own intervals, ``horizon`` the end of the flight for them
+    (default: the path's last step).
     """
-    kw = {"time_unit": "step", "horizon_steps": traj.last_step}
-    span = path_robustness(Always(Interval(0, 1), body), traj, **kw).values  # type: ignore[arg-type]
-    at = path_robustness(Always(Interval(0, 0), body), traj, **kw).values  # type: ignore[arg-type]
-    for k in range(max(a, 0), min(b, traj.last_step) + 1):
+    one = 1.0 if time_unit == "step" else traj.step_s  # one step in the spec's unit
+    end = traj.last_step if horizon is None else horizon
+    span = path_robustness(
+        Always(Interval(0, one), body), traj, time_unit=time_unit, horizon_steps=end
+    ).values
+    at = path_robustness(
+        Always(Interval(0, 0), body), traj, time_unit=time_unit, horizon_steps=end
+    ).values
+    for k in range(max(a, 0), min(b, span.shape[0] - 1) + 1):
         if at[k] < 0 or (k < b and span[k] < 0):
             return k
     return None
@@ -109,7 +124,7 @@ def _when(
         b = min(b, horizon)
         window = [a * dt_s, b * dt_s]
         if isinstance(g, Always):
-            k = first_failure(g.arg, traj, a, b)
+            k = first_failure(g.arg, traj, a, b, time_unit=unit, horizon=horizon)
             return (None if k is None else k * dt_s), window, "first step where it failed"
         return b * dt_s, window, "not satisfied by the end of its window"
     return 0.0, None, "fails at the start"

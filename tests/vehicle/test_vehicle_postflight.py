@@ -19,6 +19,7 @@ from test_vehicle_gates import CORNER, SPEC, mission, record
 
 from stl_preflight.mission.pathcheck import check_path
 from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.stl.continuous import Trajectory
 from stl_preflight.stl.decompose import decompose
 from stl_preflight.vehicle.base import FlightPlan, TelemetrySample
 from stl_preflight.vehicle.postflight import check_flight, flown_path, planned_curve
@@ -125,3 +126,22 @@ def _fly_reference(shape: str) -> float:
 def test_simulator_enforces_the_mission_speed_bound_as_a_norm() -> None:
     assert _fly_reference("norm") <= 1.0 + 1e-9
     assert _fly_reference("per_axis") == pytest.approx(math.sqrt(2.0), abs=1e-6)
+
+
+@pytest.mark.parametrize("unit", ["step", "s"])
+def test_first_failure_names_the_step_interval_of_the_cut(unit: str) -> None:
+    from stl_preflight.stl.ast import Not
+    from stl_preflight.vehicle.postflight import first_failure
+
+    # clear on [0, 2] s (x = 3 < 4), then the chord (3, 4.5) -> (5.5, 7) cuts o's corner
+    traj = Trajectory.zoh(
+        [0.0, 2.0, 4.0], {"x": [3, 3, 5.5], "y": [3, 4.5, 7]}, double=False, step_s=2.0
+    )
+    spec = parse_for_mission(
+        {"stl_formula": "G[0,4] !o" if unit == "s" else "G[0,2] !o", "time_unit": unit},
+        FlightPlan.from_record("p", record(mission(), CORNER)).mission,
+    )
+    body = spec.formula.arg  # type: ignore[union-attr]
+    assert isinstance(body, Not)
+    assert first_failure(body, traj, 0, 2, time_unit=unit) == 1
+    assert first_failure(body, traj, 0, 1, time_unit=unit) is None  # only step 1's sample
