@@ -5,7 +5,8 @@ nothing moves (no link is opened before gate 4):
 
 1. the plan exists (``NotFoundError``) and the robustness monitor verified it;
 2. it stays inside the geofence (workspace, altitude band) and within the speed and
-   acceleration limits of the vehicle and the backend;
+   acceleration limits of the vehicle and the backend, and it is re-verified on the
+   continuous path it will fly (``vehicle.gates.check_path``: the stored spec and mission);
 3. confirmation: ``confirm`` must be True. The server asks the person through MCP
    elicitation where the client declares it and then passes ``confirm=True``; other
    clients must pass it explicitly after showing ``check_flight_gates``' summary;
@@ -38,6 +39,7 @@ from stl_preflight.vehicle.flights import MANAGER, interrupt_if_orphaned
 from stl_preflight.vehicle.gates import (
     check_backend,
     check_geofence,
+    check_path,
     check_speeds,
     load_plan,
     summary,
@@ -69,6 +71,7 @@ def _offline_gates(
     passed.append("plan inside the geofence (workspace and altitude band)")
     check_speeds(plan, backend)
     passed.append("speeds and accelerations within the vehicle's limits")
+    passed.append(check_path(plan))
     return plan, passed
 
 
