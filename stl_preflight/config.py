@@ -1,8 +1,15 @@
 """Settings shared by the tools: where data lives and the computation budgets.
 
 A frozen dataclass with named presets, like hj_reachability's ``SolverSettings``. The
-server builds one from its CLI flags (``--data-dir``, ``--allow-real-vehicle``) and the
-environment (``STL_PREFLIGHT_DATA_DIR``); tests build their own.
+server builds one from its CLI flags (``--data-dir``, ``--missions-dir``,
+``--allow-real-vehicle``) and the environment (``STL_PREFLIGHT_DATA_DIR``,
+``STL_PREFLIGHT_MISSIONS_DIR``); tests build their own.
+
+Input limits (:class:`InputLimits`) bound what a hostile or careless tool argument can
+make the core do. Each is checked *before* the work it bounds, by an estimate that costs
+far less than the work, and a refusal names the estimate and the setting (a
+``BudgetError``), so a client learns both what to shrink and what a server operator
+could raise.
 """
 
 from __future__ import annotations
@@ -11,6 +18,48 @@ import dataclasses
 import os
 from dataclasses import dataclass
 from pathlib import Path
+
+
+def default_missions_dirs() -> tuple[Path, ...]:
+    """Folders mission files may be read from, besides the bundled missions.
+
+    ``STL_PREFLIGHT_MISSIONS_DIR`` (one folder, or several joined by ``os.pathsep``) when it
+    is set, else the working directory the server was started in.
+    """
+    env = os.environ.get("STL_PREFLIGHT_MISSIONS_DIR")
+    if env:
+        return tuple(Path(p).expanduser() for p in env.split(os.pathsep) if p.strip())
+    return (Path.cwd(),)
+
+
+@dataclass(frozen=True)
+class InputLimits:
+    """Limits on tool inputs, checked before the work they bound (see the module docstring).
+
+    ``max_nesting_depth`` is the one depth limit of every recursive pass over a formula
+    (parser, printer, decomposition, robustness, tubes, encoders) and over mission data.
+    It is measured on the formula with predicate references resolved (a reference counts
+    one level, its body the levels below it) and includes arithmetic (``x + 1`` is two
+    levels below its comparison). The parser's deepest construct costs about 9 Python
+    frames a level and the printer's ``&``/``|`` alternation 4, so 100 levels keep every
+    pass well inside Python's default recursion limit of 1000 frames with room for the
+    caller's own stack; real specs nest fewer than 20 levels.
+
+    ``max_formula_nodes`` bounds the size of the formula *as the passes see it*: every
+    predicate reference expanded (``p1 = "p2 & p2"`` counts ``p2``'s nodes twice). The
+    parser shares one parsed body among all references (a DAG), so the count is computed on
+    the DAG in time linear in its size, without expanding it. ``max_spec_chars`` bounds the
+    text of the formula and all predicate entries together; ``max_exponent`` the constant
+    exponents of ``^`` (``x^2^2^2^2`` is ``x^16``); ``max_regions`` and
+    ``max_mission_bytes`` a mission's regions and file size.
+    """
+
+    max_nesting_depth: int = 100
+    max_formula_nodes: int = 10_000
+    max_spec_chars: int = 50_000
+    max_exponent: float = 16.0
+    max_regions: int = 1_000
+    max_mission_bytes: int = 1 << 20
 
 
 def default_data_dir() -> Path:
@@ -26,6 +75,16 @@ class Settings:
     """Everything a tool call may need to know that is not in its arguments."""
 
     data_dir: Path = dataclasses.field(default_factory=default_data_dir)
+    # mission files are read only from the bundled missions and these folders
+    # (.yaml/.yml/.json, at most max_mission_bytes); see default_missions_dirs
+    missions_dirs: tuple[Path, ...] = dataclasses.field(default_factory=default_missions_dirs)
+    # input limits (InputLimits: refused beyond these, with the estimate and the setting name)
+    max_nesting_depth: int = InputLimits.max_nesting_depth
+    max_formula_nodes: int = InputLimits.max_formula_nodes
+    max_spec_chars: int = InputLimits.max_spec_chars
+    max_exponent: float = InputLimits.max_exponent
+    max_regions: int = InputLimits.max_regions
+    max_mission_bytes: int = InputLimits.max_mission_bytes
     # reachability budgets (refused beyond these, with the estimate and this setting's name)
     max_grid_points: int = 2_000_000
     max_horizon_steps: int = 2_000
@@ -65,6 +124,13 @@ class Settings:
     start_tolerance_m: float = 0.3  # preflight: vehicle must stand this close to the plan start
     geofence_margin_m: float = 0.3  # in flight: land when this far outside the workspace
     link_timeout_s: float = 10.0  # connect/handshake timeout (wall s)
+
+    @property
+    def limits(self) -> InputLimits:
+        """The input limits of these settings, for the core functions that take them."""
+        return InputLimits(
+            **{f.name: getattr(self, f.name) for f in dataclasses.fields(InputLimits)}
+        )
 
     @property
     def db_path(self) -> Path:

@@ -7,6 +7,23 @@ is a bug.
 
 from __future__ import annotations
 
+#: the longest piece of an input that an error message repeats
+EXCERPT_CHARS = 60
+
+
+def excerpt(value: object, limit: int = EXCERPT_CHARS) -> str:
+    """``repr(value)``, shortened to about ``limit`` characters with the full length noted.
+
+    Errors repeat the offending value so a client can find it, but an input may be
+    megabytes long (a 10 MB name repeated three times is 30 MB of error): the start is
+    enough to find it.
+    """
+    text = repr(value)
+    if len(text) <= limit:
+        return text
+    size = f"{len(value):,} characters" if isinstance(value, str) else f"{len(text):,} characters"
+    return f"{text[:limit]}… ({size})"
+
 
 class PreflightError(Exception):
     """Base class: an input or situation the caller can fix."""
@@ -52,8 +69,9 @@ class SpecError(PreflightError):
         lines = []
         if self.position is not None and self.source is not None:
             lines.append(f"{self.where}, character {self.position}: {self.message}")
-            lines.append(f"  {self.source}")
-            lines.append("  " + " " * self.position + "^")
+            shown, caret = _window(self.source, self.position)
+            lines.append(f"  {shown}")
+            lines.append("  " + " " * caret + "^")
         else:
             lines.append(f"{self.where}: {self.message}" if self.where else self.message)
         if self.expected:
@@ -63,12 +81,48 @@ class SpecError(PreflightError):
         return "\n".join(lines)
 
 
+def _window(source: str, position: int, width: int = 2 * EXCERPT_CHARS) -> tuple[str, int]:
+    """At most ``width`` characters of one line of ``source`` around ``position``, and where
+    the caret goes in them (``…`` marks a cut)."""
+    line_start = source.rfind("\n", 0, position) + 1
+    line_end = source.find("\n", position)
+    line = source[line_start : len(source) if line_end < 0 else line_end]
+    at = position - line_start
+    if len(line) <= width:
+        return line, at
+    lo = max(0, min(at - width // 2, len(line) - width))
+    shown = line[lo : lo + width]
+    prefix = "…" if lo > 0 else ""
+    suffix = "…" if lo + width < len(line) else ""
+    return prefix + shown + suffix, at - lo + len(prefix)
+
+
 class MissionError(PreflightError):
     """A mission that cannot be found or is malformed."""
 
 
 class BudgetError(PreflightError):
-    """A computation larger than the configured budget (grid size, horizon)."""
+    """A computation larger than the configured budget (grid size, horizon, input size).
+
+    ``setting`` names the budget (a :class:`~stl_preflight.config.Settings` field),
+    ``estimate`` the size the input would need and ``limit`` the budget, so a caller can
+    shrink the input (or an operator raise the setting).
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        fix: str | None = None,
+        code: str | None = None,
+        setting: str | None = None,
+        estimate: float | None = None,
+        limit: float | None = None,
+    ) -> None:
+        self.setting = setting
+        self.estimate = estimate
+        self.limit = limit
+        super().__init__(message, fix=fix, code=code)
 
 
 class SolverError(PreflightError):

@@ -581,11 +581,7 @@ def _check_targets(ctx: _Ctx, reaches: list[_Reach], flagged: set[Formula]) -> N
         b = min(b, m.horizon_steps)
         if a > b:
             continue
-        blocking = [
-            r
-            for r in m.obstacles()
-            if r.name in regions and all(m.is_active(r, k) for k in range(a, b + 1))
-        ]
+        blocking = [r for r in m.obstacles() if r.name in regions and m.active_throughout(r, a, b)]
         if not blocking:
             continue
         covered = np.zeros_like(inside)

@@ -4,11 +4,21 @@ A mission is the world the STL talks about: a rectangular workspace in metres, n
 regions (boxes, convex polygons or predicate texts) with roles, hazards with time
 windows, the vehicle model with its speed and acceleration bounds, the start state, and the discrete clock
 (``time_step_s`` seconds per STL step, ``horizon_steps`` steps by default).
+
+Every number must be finite (``NaN``/``Infinity`` are refused by pydantic's
+``allow_inf_nan=False``), and the physical ones must lie in ranges a drone mission can
+have: coordinates within ±1000 km (:data:`MAX_COORD_M`), a time step of at most an hour,
+at most a million steps, speeds and accelerations of at most 1000 m/s and m/s². Outside
+them the downstream maths stops meaning anything (an infinite workspace has no grid, an
+infinite speed divides by zero, a 10¹² s step makes the planner's big-M constants
+meaningless to a floating-point solver), so the mission is refused here, with a fix,
+instead of failing later without one.
 """
 
 from __future__ import annotations
 
 import re
+from collections import Counter
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
@@ -20,6 +30,24 @@ Role = Literal["obstacle", "goal", "area", "start", "zone"]
 
 _CLOCK = re.compile(r"^([01]?\d|2[0-3]):([0-5]\d)$")
 
+#: the largest coordinate (m) of a workspace, region or start: 1000 km
+MAX_COORD_M = 1e6
+#: the longest time step (s) and the most steps of a mission
+MAX_TIME_STEP_S = 3600.0
+MAX_HORIZON_STEPS = 1_000_000
+#: the largest speed (m/s) and acceleration (m/s²) bound
+MAX_RATE = 1000.0
+
+
+def _coords_ok(values: tuple[float, ...], what: str) -> None:
+    """Coordinates within ±``MAX_COORD_M`` (they are finite already)."""
+    worst = max((abs(v) for v in values), default=0.0)
+    if worst > MAX_COORD_M:
+        raise ValueError(
+            f"{what} has a coordinate of magnitude {worst:g} m; coordinates must lie within "
+            f"±{MAX_COORD_M:g} m (fix: give the map in metres around a local origin)"
+        )
+
 
 def _clock_minutes(text: str) -> int:
     m = _CLOCK.match(text.strip())
@@ -29,7 +57,7 @@ def _clock_minutes(text: str) -> int:
 
 
 class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class Workspace(_Model):
@@ -47,6 +75,8 @@ class Workspace(_Model):
                 raise ValueError(
                     f"workspace.{axis} must be [min, max] with min < max, got {list(bounds)}"
                 )
+            if bounds is not None:
+                _coords_ok(bounds, f"workspace.{axis}")
         return self
 
 
@@ -69,10 +99,13 @@ class Vehicle(_Model):
     """
 
     model: VehicleModel = "double_integrator"
-    max_speed: float = Field(1.0, gt=0, description="speed bound, m/s (see speed_limit)")
+    max_speed: float = Field(
+        1.0, gt=0, le=MAX_RATE, description="speed bound, m/s (see speed_limit)"
+    )
     max_accel: float | None = Field(
         None,
         gt=0,
+        le=MAX_RATE,
         description="acceleration bound, m/s^2 (double integrators; default 0.5; see accel_limit)",
     )
     speed_limit: BoundShape = Field(
@@ -87,7 +120,9 @@ class Vehicle(_Model):
     altitude_limits_m: tuple[float, float] | None = Field(
         None, description="geofence altitude band for flight [min, max] m"
     )
-    flight_altitude_m: float = Field(1.0, gt=0, description="flight altitude of a 2-D mission, m")
+    flight_altitude_m: float = Field(
+        1.0, gt=0, le=MAX_COORD_M, description="flight altitude of a 2-D mission, m"
+    )
 
     @property
     def accel(self) -> float:
@@ -115,9 +150,14 @@ class Start(_Model):
     x: float
     y: float
     z: float | None = None
-    vx: float = 0.0
-    vy: float = 0.0
-    vz: float = 0.0
+    vx: float = Field(0.0, ge=-MAX_RATE, le=MAX_RATE)
+    vy: float = Field(0.0, ge=-MAX_RATE, le=MAX_RATE)
+    vz: float = Field(0.0, ge=-MAX_RATE, le=MAX_RATE)
+
+    @model_validator(mode="after")
+    def _in_range(self) -> Start:
+        _coords_ok((self.x, self.y, 0.0 if self.z is None else self.z), "start")
+        return self
 
     def as_dict(self, state_vars: tuple[str, ...]) -> dict[str, float]:
         out: dict[str, float] = {}
@@ -138,7 +178,7 @@ class Region(_Model):
     times ``[["08:00", "09:00"]]``, resolved with the mission's ``clock_start``.
     """
 
-    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$")
+    name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$", max_length=100)
     role: Role = "area"
     box: tuple[float, ...] | None = None
     polygon: tuple[tuple[float, float], ...] | None = None
@@ -168,9 +208,11 @@ class Region(_Model):
             )
         if self.box is not None:
             if len(self.box) not in (4, 6):
+                shown = list(self.box) if len(self.box) <= 8 else f"{len(self.box)} numbers"
                 raise ValueError(
-                    f"region {self.name!r}: box is [xmin, xmax, ymin, ymax], got {list(self.box)}"
+                    f"region {self.name!r}: box is [xmin, xmax, ymin, ymax], got {shown}"
                 )
+            _coords_ok(self.box, f"region {self.name!r}: box")
             for i in range(0, len(self.box), 2):
                 if self.box[i] > self.box[i + 1]:
                     raise ValueError(
@@ -178,6 +220,8 @@ class Region(_Model):
                     )
         if self.polygon is not None and len(self.polygon) < 3:
             raise ValueError(f"region {self.name!r}: a polygon needs at least 3 vertices")
+        if self.polygon is not None:
+            _coords_ok(tuple(v for p in self.polygon for v in p), f"region {self.name!r}: polygon")
         if self.active is not None and self.active_clock is not None:
             raise ValueError(f"region {self.name!r}: give active (steps) or active_clock, not both")
         for window in self.active or ():
@@ -204,11 +248,15 @@ class Example(_Model):
 class Mission(_Model):
     """A mission: the map, the vehicle, the start and the clock."""
 
-    name: str
+    name: str = Field(max_length=200)
     description: str = ""
     workspace: Workspace
-    time_step_s: float = Field(1.0, gt=0)
-    horizon_steps: int = Field(..., ge=1)
+    time_step_s: float = Field(
+        1.0, gt=0, le=MAX_TIME_STEP_S, description="seconds per STL step (at most an hour)"
+    )
+    horizon_steps: int = Field(
+        ..., ge=1, le=MAX_HORIZON_STEPS, description="steps of the flight (at most a million)"
+    )
     clock_start: str | None = None
     vehicle: Vehicle = Field(default_factory=lambda: Vehicle.model_validate({}))
     start: Start
@@ -224,8 +272,8 @@ class Mission(_Model):
 
     @model_validator(mode="after")
     def _consistent(self) -> Mission:
-        names = [r.name for r in self.regions]
-        dupes = sorted({n for n in names if names.count(n) > 1})
+        counts = Counter(r.name for r in self.regions)  # linear: 100,000 regions stay cheap
+        dupes = sorted(n for n, k in counts.items() if k > 1)
         if dupes:
             raise ValueError(f"region names must be unique; repeated: {dupes}")
         if any(r.active_clock is not None for r in self.regions) and self.clock_start is None:
@@ -284,6 +332,24 @@ class Mission(_Model):
         if windows is None:
             return True
         return any(a <= step <= b for a, b in windows)
+
+    def active_throughout(self, region: Region, a: int, b: int) -> bool:
+        """True if ``region`` is active at every step ``a..b`` (inclusive).
+
+        Decided on the windows (sorted, swept once), not step by step, so the cost does
+        not grow with the window: ``b - a`` may be a million steps.
+        """
+        windows = self.active_windows(region)
+        if windows is None:
+            return True
+        covered = a  # every step below this one is covered
+        for lo, hi in sorted(windows):
+            if lo > covered:
+                break
+            covered = max(covered, hi + 1)
+            if covered > b:
+                return True
+        return covered > b
 
     def obstacles(self) -> tuple[Region, ...]:
         return tuple(r for r in self.regions if r.role == "obstacle")

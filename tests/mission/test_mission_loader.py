@@ -50,7 +50,8 @@ def test_unknown_name_lists_bundled() -> None:
     assert "Fix:" in text
 
 
-def test_load_from_yaml_and_json_paths(tmp_path: Path) -> None:
+def test_load_from_yaml_and_json_paths(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)  # files are read only from the missions folders (default: cwd)
     y = tmp_path / "tiny.yaml"
     y.write_text(yaml.safe_dump(SMALL))
     j = tmp_path / "tiny.json"
@@ -59,7 +60,8 @@ def test_load_from_yaml_and_json_paths(tmp_path: Path) -> None:
     assert load_mission(str(y)).region("g") is not None
 
 
-def test_missing_path_says_so(tmp_path: Path) -> None:
+def test_missing_path_says_so(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
     with pytest.raises(MissionError, match="does not exist"):
         load_mission(str(tmp_path / "nope.yaml"))
 
