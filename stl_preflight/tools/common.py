@@ -13,6 +13,7 @@ front end publishes the same JSON schema with the same descriptions:
 
 from __future__ import annotations
 
+import hashlib
 import re
 from collections.abc import Mapping
 from pathlib import Path
@@ -87,10 +88,21 @@ def open_store(settings: Settings) -> Store:
 
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.-]+")
+#: the longest file-name stem kept as written (file systems allow 255 bytes per name)
+_MAX_STEM = 80
 
 
 def picture_path(settings: Settings, stem: str) -> Path:
-    """``settings.pictures_dir / <stem>.png`` with a file-system-safe stem; folder created."""
+    """``settings.pictures_dir / <stem>.png`` with a file-system-safe stem; folder created.
+
+    Characters other than letters, digits, ``_ . -`` become ``-``. A stem that was changed
+    that way or is longer than 80 characters keeps its first 80 safe characters and gets
+    12 hex digits of its SHA-256, so different names never share a file and no name is
+    too long for the file system (a mission name may be any text).
+    """
     settings.pictures_dir.mkdir(parents=True, exist_ok=True)
     safe = _UNSAFE.sub("-", stem).strip("-.") or "picture"
+    if safe != stem or len(safe) > _MAX_STEM:
+        digest = hashlib.sha256(stem.encode("utf-8", "surrogatepass")).hexdigest()[:12]
+        safe = f"{safe[:_MAX_STEM].rstrip('-.')}-{digest}"
     return settings.pictures_dir / f"{safe}.png"

@@ -23,6 +23,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, Field
 
+from stl_preflight.config import Settings
 from stl_preflight.mission.model import Mission
 from stl_preflight.tools.common import check_level, spec_mapping
 
@@ -128,16 +129,21 @@ def decompose_stl(
     spec: Mapping[str, Any] | str,
     level: int = 1,
     mission: str | Mapping[str, Any] | Mission | None = None,
+    *,
+    settings: Settings | None = None,
 ) -> DecomposeResult:
     """Decompose ``spec`` at ``level`` (0, 1 or 2) into subformulas with stable IDs.
 
     With a ``mission``, region names resolve against its map, the horizon closes open
     intervals, the level-2 split picks the goal by set size on the map, and the lint runs.
-    Raises ``SpecError`` (position, expectation and fix) for a spec that does not parse and
-    ``MissionError`` for an unknown or malformed mission.
+    ``settings`` (default ``Settings()``) give the missions folders and the input limits.
+    Raises ``SpecError`` (position, expectation and fix) for a spec that does not parse,
+    ``MissionError`` for an unknown or malformed mission and ``BudgetError`` for input
+    beyond the limits.
     """
     from stl_preflight.stl.decompose import decompose
 
+    settings = settings if settings is not None else Settings()
     level = check_level(level)
     data = spec_mapping(spec)
     diagnostics: list[DiagnosticInfo] = []
@@ -148,7 +154,7 @@ def decompose_stl(
         from stl_preflight.mission.loader import load_mission
         from stl_preflight.mission.resolve import parse_for_mission
 
-        m = load_mission(mission)
+        m = load_mission(mission, settings=settings)
         mission_name = m.name
         parsed = parse_for_mission(data, m)
         decomposition = decompose(

@@ -101,6 +101,13 @@ def regions_by_role(mission: Mission) -> dict[str, list[Region]]:
     return out
 
 
+def _bound(what: str, shape: str, value: float, unit: str) -> str:
+    """``horizontal |velocity| <= 1 m/s`` (norm, the default) or ``… per axis``."""
+    if shape == "per_axis":
+        return f"|{what}| <= {_num(value)} {unit} per axis"
+    return f"horizontal |{what}| (the norm) <= {_num(value)} {unit}"
+
+
 def mission_summary(mission: Mission) -> str:
     """The mission as a few lines of text (what an LLM needs to write STL for it)."""
     ws = mission.workspace
@@ -110,9 +117,9 @@ def mission_summary(mission: Mission) -> str:
     if ws.z is not None:
         bounds += f", z in [{_num(ws.z[0])}, {_num(ws.z[1])}] m"
     lines.append(f"Workspace: {bounds}.")
-    vehicle = f"Vehicle: {v.model}, |velocity| <= {_num(v.max_speed)} m/s per axis"
+    vehicle = f"Vehicle: {v.model}, {_bound('velocity', v.speed_limit, v.max_speed, 'm/s')}"
     if v.is_double:
-        vehicle += f", |acceleration| <= {_num(v.accel)} m/s^2 per axis"
+        vehicle += f", {_bound('acceleration', v.accel_limit, v.accel, 'm/s^2')}"
     lines.append(vehicle + f"; state variables {', '.join(mission.state_vars)}.")
     start = mission.start.as_dict(mission.state_vars)
     lines.append("Start: " + ", ".join(f"{k} = {_num(val)}" for k, val in start.items()) + ".")
@@ -176,10 +183,14 @@ def describe_mission(
     settings: Settings,
     picture: bool = True,
 ) -> MissionDescription:
-    """The mission object, a text summary, and (``picture``) the map saved as a PNG."""
+    """The mission object, a text summary, and (``picture``) the map saved as a PNG.
+
+    Mission files are read only from the settings' missions folders (see
+    :func:`~stl_preflight.mission.loader.load_mission`).
+    """
     from stl_preflight.mission.loader import dump_mission, load_mission
 
-    m = load_mission(mission)
+    m = load_mission(mission, settings=settings)
     pictures: Sequence[str] = ()
     if picture:
         from stl_preflight.mission.draw import render_mission_png
