@@ -50,12 +50,12 @@ class InputLimits:
     parser shares one parsed body among all references (a DAG), so the count is computed on
     the DAG in time linear in its size, without expanding it. ``max_spec_chars`` bounds the
     text of the formula and all predicate entries together; ``max_exponent`` the constant
-    exponents of ``^`` (``x^2^2^2^2`` is ``x^16``); ``max_regions`` and
+    exponents of ``^`` (``x^2^2^2`` is ``x^16``, ``x^2^2^2^2`` is ``x^65536``); ``max_regions`` and
     ``max_mission_bytes`` a mission's regions and file size.
     """
 
     max_nesting_depth: int = 100
-    max_formula_nodes: int = 10_000
+    max_formula_nodes: int = 20_000
     max_spec_chars: int = 50_000
     max_exponent: float = 16.0
     max_regions: int = 1_000

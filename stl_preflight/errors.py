@@ -7,6 +7,8 @@ is a bug.
 
 from __future__ import annotations
 
+import reprlib
+
 #: the longest piece of an input that an error message repeats
 EXCERPT_CHARS = 60
 
@@ -15,14 +17,20 @@ def excerpt(value: object, limit: int = EXCERPT_CHARS) -> str:
     """``repr(value)``, shortened to about ``limit`` characters with the full length noted.
 
     Errors repeat the offending value so a client can find it, but an input may be
-    megabytes long (a 10 MB name repeated three times is 30 MB of error): the start is
-    enough to find it.
+    megabytes long (a 10 MB name repeated three times is 30 MB of error) or nested
+    thousands of levels deep (where plain ``repr`` raises RecursionError): the start is
+    enough to find it. Containers are shown by :mod:`reprlib` (a few levels, a few items).
     """
-    text = repr(value)
-    if len(text) <= limit:
-        return text
-    size = f"{len(value):,} characters" if isinstance(value, str) else f"{len(text):,} characters"
-    return f"{text[:limit]}… ({size})"
+    if isinstance(value, str):
+        text = repr(value)
+        if len(text) <= limit:
+            return text
+        return f"{text[:limit]}… ({len(value):,} characters)"
+    shown = reprlib.Repr()  # Python 3.11: the limits are attributes
+    shown.maxlevel, shown.maxstring, shown.maxother = 3, limit, limit
+    shown.maxlist = shown.maxtuple = shown.maxdict = shown.maxset = 6
+    text = shown.repr(value)
+    return text if len(text) <= 2 * limit else text[: 2 * limit] + "…"
 
 
 class PreflightError(Exception):
@@ -123,6 +131,27 @@ class BudgetError(PreflightError):
         self.estimate = estimate
         self.limit = limit
         super().__init__(message, fix=fix, code=code)
+
+
+class SpecBudgetError(SpecError, BudgetError):
+    """A spec beyond an input budget (nesting, size, exponents): a ``SpecError`` (it says
+    where in the spec) and a ``BudgetError`` (it names the setting and the estimate)."""
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        where: str,
+        fix: str,
+        code: str,
+        setting: str,
+        estimate: float | None,
+        limit: float,
+    ) -> None:
+        SpecError.__init__(self, message, fix=fix, where=where, code=code)
+        self.setting = setting
+        self.estimate = estimate
+        self.limit = limit
 
 
 class SolverError(PreflightError):

@@ -193,14 +193,14 @@ def region_formula(region: Region, state_vars: Sequence[str] = ("x", "y", "vx", 
         raise MissionError(
             f"region {region.name!r} has no shape", fix="give box, polygon or predicate"
         )
-    from stl_preflight.errors import SpecError
+    from stl_preflight.errors import SpecError, excerpt
     from stl_preflight.stl.parser import parse_state_predicate
 
     try:
         return parse_state_predicate(region.predicate, tuple(state_vars))
     except SpecError as exc:
         raise MissionError(
-            f"region {region.name!r}: predicate {region.predicate!r} does not parse: {exc.message}",
+            f"region {region.name!r}: predicate {excerpt(region.predicate)} does not parse: {exc.message}",
             fix=exc.fix or "write a comparison over the state variables, e.g. 'x > 0'",
             code="mission_invalid",
         ) from exc

@@ -12,6 +12,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+from stl_preflight.config import InputLimits
 from stl_preflight.mission.geometry import region_formulas
 from stl_preflight.mission.loader import load_mission
 from stl_preflight.mission.model import Mission
@@ -23,16 +24,19 @@ __all__ = ["interval_steps", "parse_for_mission", "spec_horizon_steps"]
 def parse_for_mission(
     spec: Spec | Mapping[str, Any] | str,
     mission: Mission | Mapping[str, Any] | str | Path,
+    *,
+    limits: InputLimits | None = None,
 ) -> Spec:
     """``spec`` (the paper's JSON as a dict or text, or an already parsed ``Spec``) parsed
-    with the mission's regions and state variables. Raises ``SpecError`` (bad spec) or
-    ``MissionError`` (bad mission)."""
+    with the mission's regions and state variables, within ``limits`` (default
+    ``InputLimits()``). Raises ``SpecError`` (bad spec), ``MissionError`` (bad mission) or
+    ``SpecBudgetError`` (beyond the limits)."""
     from stl_preflight.stl.parser import parse_spec
 
     if isinstance(spec, Spec):
         return spec
     m = load_mission(mission)
-    return parse_spec(spec, regions=region_formulas(m), state_vars=m.state_vars)
+    return parse_spec(spec, regions=region_formulas(m), state_vars=m.state_vars, limits=limits)
 
 
 def interval_steps(interval: Interval, spec: Spec, mission: Mission) -> tuple[int, int]:

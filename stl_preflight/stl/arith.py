@@ -21,9 +21,10 @@ from (a ``(`` that opens a formula rather than an expression); all others are fi
 from __future__ import annotations
 
 import difflib
+from types import TracebackType
 from typing import TYPE_CHECKING
 
-from stl_preflight.errors import SpecError
+from stl_preflight.errors import SpecError, excerpt
 from stl_preflight.stl.ast import And, BinOp, CompareOp, Expr, Formula, Neg, Num, Predicate, Var
 from stl_preflight.stl.lexer import FUNCTIONS, Token, canonical_var, tokenize
 from stl_preflight.stl.printer import num_text
@@ -42,6 +43,32 @@ class Soft(SpecError):
     """
 
     reach: int = 0
+
+
+class _Level:
+    """``with parser.level(tok):`` one nesting level deeper (``Names.depth``), refused with
+    a ``BudgetError`` past ``max_nesting_depth``; the level is given back on every exit,
+    so backtracking (a ``Soft`` error) leaves the count right."""
+
+    __slots__ = ("names", "where")
+
+    def __init__(self, names: Names, where: str) -> None:
+        self.names = names
+        self.where = where
+
+    def __enter__(self) -> None:
+        names = self.names
+        if names.depth >= names.limits.max_nesting_depth:
+            raise names.too_deep(self.where)
+        names.depth += 1
+
+    def __exit__(
+        self,
+        kind: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.names.depth -= 1
 
 
 class ExprParser:
@@ -65,6 +92,10 @@ class ExprParser:
 
     def at(self, *values: str) -> bool:
         return self.tok.kind == "op" and self.tok.value in values
+
+    def level(self, tok: Token) -> _Level:
+        """One nesting level deeper, at ``tok`` (see :class:`_Level`)."""
+        return _Level(self.names, f"{self.where}, character {tok.pos}")
 
     def take(self) -> Token:
         tok = self.tok
@@ -98,7 +129,7 @@ class ExprParser:
         return err
 
     def describe(self, tok: Token) -> str:
-        return "the end of the text" if tok.kind == "end" else repr(self.text[tok.pos : tok.end])
+        return "the end of the text" if tok.kind == "end" else excerpt(self.text[tok.pos : tok.end])
 
     def expect_close(self, closer: str, opener: Token) -> None:
         if self.at(closer):
@@ -150,7 +181,7 @@ class ExprParser:
             single = self.i == self.toks.index(start) + 1 and start.kind in ("name", "var")
             what = self.text[start.pos : start.end]
             raise self.error(
-                f"{what!r} is a number (a state variable or expression), not a formula"
+                f"{excerpt(what)} is a number (a state variable or expression), not a formula"
                 if single
                 else f"expected a comparison operator after the expression, found {self.describe(self.tok)}",
                 start if single else self.tok,
@@ -199,7 +230,7 @@ class ExprParser:
             tok = self.spaced[-1]
             before = self.text[self.toks[self.toks.index(tok) - 1].pos : tok.end]
             raise self.error(
-                f"ambiguous {before!r}: a product, or a missing '&' between two comparisons?",
+                f"ambiguous {excerpt(before)}: a product, or a missing '&' between two comparisons?",
                 tok,
                 expected="an operator between the two comparisons",
                 fix=f"write {before.replace(' ', '*')} for a product, or join the comparisons with &",
@@ -248,19 +279,22 @@ class ExprParser:
 
     def neg(self) -> Expr:
         if self.at("-"):
-            self.take()
+            tok = self.take()
             if self.tok.kind == "num" and not (
                 self.peek().kind == "op" and self.peek().value == "^"
             ):
                 return Num(-self.take().num)
-            return Neg(self.neg())
+            with self.level(tok):
+                return Neg(self.neg())
         if self.at("+"):
-            self.take()
-            return self.neg()
+            tok = self.take()
+            with self.level(tok):
+                return self.neg()
         base = self.atom()
         if self.at("^"):
-            self.take()
-            return BinOp("^", base, self.neg())
+            tok = self.take()
+            with self.level(tok):
+                return BinOp("^", base, self.neg())
         return base
 
     def atom(self) -> Expr:
@@ -270,7 +304,8 @@ class ExprParser:
             return Num(tok.num)
         if self.at("("):
             opener = self.take()
-            e = self.expr()
+            with self.level(opener):
+                e = self.expr()
             self.expect_close(")", opener)
             return e
         if tok.kind in ("var", "name"):
@@ -284,7 +319,7 @@ class ExprParser:
             nxt = self.peek()
             if tok.kind == "name" and tok.value in self.names.texts:
                 raise self.error(
-                    f"{tok.value!r} is a formula, not a number: it cannot be used in arithmetic",
+                    f"{excerpt(tok.value)} is a formula, not a number: it cannot be used in arithmetic",
                     tok,
                     expected="a state variable or a number",
                     fix=f"compare state variables, e.g. x >= 1; use {tok.value} on its own as a formula",
@@ -300,7 +335,7 @@ class ExprParser:
             if tok.kind == "var" or clear:
                 raise self.unknown_variable(tok)
             raise self.error(
-                f"expected a number or a state variable, found {tok.value!r}",
+                f"expected a number or a state variable, found {excerpt(tok.value)}",
                 tok,
                 expected="an arithmetic expression",
                 fix=self.names.unknown_fix(tok.value),
@@ -339,16 +374,20 @@ class ExprParser:
         spelled = self.text[tok.pos : tok.end]
         canon = tok.value if tok.kind == "var" else canonical_var(tok.value)
         if canon is not None and canon != spelled:
-            message = f"{spelled!r} means {canon}, which this vehicle does not have"
+            message = f"{excerpt(spelled)} means {canon}, which this vehicle does not have"
         else:
-            message = f"unknown variable {spelled!r}"
-        close = difflib.get_close_matches(tok.value, self.names.state_vars, n=1, cutoff=0.5)
+            message = f"unknown variable {excerpt(spelled)}"
+        close = (
+            difflib.get_close_matches(tok.value, self.names.state_vars, n=1, cutoff=0.5)
+            if len(tok.value) <= 100
+            else []
+        )
         hint = f"did you mean {close[0]!r}? " if close and canon is None else ""
         return self.error(
             message,
             tok,
             expected=f"a state variable ({sv}) or a number",
-            fix=f"{hint}the vehicle's state variables are {sv}; or define {spelled!r} in "
+            fix=f"{hint}the vehicle's state variables are {sv}; or define {excerpt(spelled)} in "
             "atomic_predicates as an expression over them",
             code="unknown_variable",
         )

@@ -264,6 +264,25 @@ def walk(f: Formula) -> Iterator[Formula]:
         yield from walk(c)
 
 
+def distinct_nodes(f: Formula) -> Iterator[Formula]:
+    """Every distinct node under ``f`` once (by identity), in no particular order.
+
+    The parser shares one body among all references to a predicate, so a formula is a DAG
+    whose expansion may be exponential (``p1 = p2 & p2``, ``p2 = p3 & p3``, …); questions
+    about the *set* of nodes (is there a temporal operator, which variables, which names)
+    are answered on the DAG in linear time, iteratively. ``walk`` expands.
+    """
+    seen: set[int] = set()
+    stack = [f]
+    while stack:
+        g = stack.pop()
+        if id(g) in seen:
+            continue
+        seen.add(id(g))
+        yield g
+        stack.extend(children(g))
+
+
 def unref(f: Formula) -> Formula:
     """Strip any ``Ref`` wrappers at the top of ``f``."""
     while isinstance(f, Ref):
@@ -273,13 +292,13 @@ def unref(f: Formula) -> Formula:
 
 def is_temporal_free(f: Formula) -> bool:
     """True if ``f`` is a state formula (no temporal operator anywhere under it)."""
-    return not any(isinstance(g, TEMPORAL) for g in walk(f))
+    return not any(isinstance(g, TEMPORAL) for g in distinct_nodes(f))
 
 
 def state_vars(f: Formula) -> frozenset[str]:
     """All state variables read anywhere in ``f``."""
     out: frozenset[str] = frozenset()
-    for g in walk(f):
+    for g in distinct_nodes(f):
         if isinstance(g, Predicate):
             out |= expr_vars(g.lhs) | expr_vars(g.rhs)
     return out
@@ -287,7 +306,7 @@ def state_vars(f: Formula) -> frozenset[str]:
 
 def refs(f: Formula) -> frozenset[str]:
     """Names of all ``Ref`` nodes in ``f``."""
-    return frozenset(g.name for g in walk(f) if isinstance(g, Ref))
+    return frozenset(g.name for g in distinct_nodes(f) if isinstance(g, Ref))
 
 
 def conj(args: list[Formula] | tuple[Formula, ...]) -> Formula:

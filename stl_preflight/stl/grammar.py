@@ -21,7 +21,8 @@ from __future__ import annotations
 import difflib
 from collections.abc import Mapping, Sequence
 
-from stl_preflight.errors import SpecError
+from stl_preflight.config import InputLimits
+from stl_preflight.errors import SpecBudgetError, SpecError, excerpt
 from stl_preflight.stl.arith import ARITH_OPS, CMP_OPS, ExprParser, Soft
 from stl_preflight.stl.ast import (
     Always,
@@ -61,8 +62,11 @@ class Names:
     """Name resolution shared by the formula and all ``atomic_predicates`` entries.
 
     Entries are parsed on first use and cached: a formula entry as ``Ref`` body, an
-    expression entry as an ``Expr`` alias. ``stack`` holds the entries being parsed,
-    for cycle detection.
+    expression entry as an ``Expr`` alias. Every reference shares the cached body (the
+    parsed formula is a DAG; :mod:`stl_preflight.stl.budget` measures its expansion).
+    ``stack`` holds the entries being parsed, for cycle detection; ``depth`` the nesting
+    level the parser is at, across entries (a reference parses its entry one level down),
+    refused beyond ``limits.max_nesting_depth`` before Python's recursion limit is near.
     """
 
     def __init__(
@@ -70,12 +74,30 @@ class Names:
         predicates: Mapping[str, str],
         regions: Mapping[str, Formula] | None,
         state_vars: Sequence[str],
+        limits: InputLimits | None = None,
     ) -> None:
         self.texts = dict(predicates)
         self.regions = dict(regions or {})
         self.state_vars = tuple(state_vars)
+        self.limits = limits if limits is not None else InputLimits()
         self.cache: dict[str, Formula | Expr] = {}
         self.stack: list[str] = []
+        self.depth = 0
+
+    def too_deep(self, where: str) -> SpecBudgetError:
+        limit = self.limits.max_nesting_depth
+        return SpecBudgetError(
+            f"the formula nests more than {limit} levels deep (brackets, operators and "
+            f"predicates that refer to predicates each count one); the limit is "
+            f"max_nesting_depth = {limit}",
+            where=where,
+            fix="flatten it: write long conjunctions as a & b & c rather than nesting them, "
+            "and do not chain predicates that refer to one another many times over",
+            code="too_deep",
+            setting="max_nesting_depth",
+            estimate=limit + 1,
+            limit=limit,
+        )
 
     def entry(self, name: str, at: tuple[ExprParser, Token] | None = None) -> Formula | Expr:
         """The parsed entry ``name``; ``at`` (parser, token) locates the reference."""
@@ -90,17 +112,22 @@ class Names:
                     message, where=f"atomic_predicates['{name}']", fix=fix, code="cycle"
                 )
             raise at[0].error(message, at[1], fix=fix, code="cycle")
+        where = f"atomic_predicates['{name}']"
+        if self.depth >= self.limits.max_nesting_depth:
+            raise self.too_deep(where)
         self.stack.append(name)
+        self.depth += 1
         try:
             text = self.texts[name]
-            sub = FormulaParser(text, self, where=f"atomic_predicates['{name}']")
+            sub = FormulaParser(text, self, where=where)
             value = sub.parse_entry()
         finally:
             self.stack.pop()
+            self.depth -= 1
         if name in self.state_vars and value != Var(name):
             raise SpecError(
                 f"atomic_predicates entry {name!r} has the name of a state variable but "
-                f"defines something else ({text!r})",
+                f"defines something else ({excerpt(text)})",
                 where=f"atomic_predicates['{name}']",
                 fix=f"rename the entry; {name} always means the state variable",
                 code="redefines_variable",
@@ -116,18 +143,26 @@ class Names:
         parts = []
         if name in _UNSUPPORTED and name not in names:
             parts.append(_UNSUPPORTED[name])
-        close = difflib.get_close_matches(name, [*names, *self.state_vars], n=1, cutoff=0.6)
+        short = [n for n in [*names, *self.state_vars] if len(n) <= 100]
+        close = difflib.get_close_matches(name, short, n=1, cutoff=0.6) if len(name) <= 100 else []
         lower = [n for n in names if n.lower() == name.lower()]
-        guess = f"did you mean {(lower or close)[0]!r}? " if lower or close else ""
+        guess = f"did you mean {excerpt((lower or close)[0])}? " if lower or close else ""
         if self.texts:
-            parts.append("atomic_predicates: " + ", ".join(self.texts))
+            parts.append("atomic_predicates: " + _name_list(self.texts))
         if self.regions:
-            parts.append("map regions: " + ", ".join(self.regions))
+            parts.append("map regions: " + _name_list(self.regions))
         if not names:
             parts.append("no predicates or regions are defined")
-        parts.append(f"or define {name!r} in atomic_predicates")
+        parts.append(f"or define {excerpt(name)} in atomic_predicates")
         parts.append("state variables (inside comparisons): " + ", ".join(self.state_vars))
         return guess + "; ".join(parts)
+
+
+def _name_list(names: Sequence[str] | Mapping[str, object], most: int = 30) -> str:
+    """``a, b, c`` (each name shortened; at most ``most`` of them, then a count)."""
+    items = [n if len(n) <= 40 else excerpt(n, 40) for n in list(names)[:most]]
+    more = len(names) - most
+    return ", ".join(items) + (f", … ({more} more)" if more > 0 else "")
 
 
 class FormulaParser(ExprParser):
@@ -220,7 +255,8 @@ class FormulaParser(ExprParser):
             at = self._loose_here()
             op = self.take()
             pos = self.tok.pos
-            right = self.iff()
+            with self.level(op):
+                right = self.iff()
             self._note_loose(at, op, pos, right)
             return And((Or((Not(left), right)), Or((left, Not(right)))))
         return left
@@ -231,7 +267,8 @@ class FormulaParser(ExprParser):
             at = self._loose_here()
             op = self.take()
             pos = self.tok.pos
-            right = self.implies()
+            with self.level(op):
+                right = self.implies()
             self._note_loose(at, op, pos, right)
             return Or((Not(left), right))
         return left
@@ -263,7 +300,8 @@ class FormulaParser(ExprParser):
             op = self.take()
             interval = self.interval()
             pos = self.tok.pos
-            right = self.until()
+            with self.level(op):
+                right = self.until()
             self._note_loose(at, op, pos, right)
             return Until(interval, left, right)
         return left
@@ -272,12 +310,14 @@ class FormulaParser(ExprParser):
         tok = self.tok
         if self.at("!"):
             self.take()
-            return Not(self.unary())
+            with self.level(tok):
+                return Not(self.unary())
         if self.at("G", "F"):
             self.take()
             interval = self.interval()
             paren, body_pos = self.at("("), self.tok.pos
-            body = self.operand(tok)
+            with self.level(tok):
+                body = self.operand(tok)
             if not paren:
                 self._loose_end = (self.i, tok.pos, body_pos, str(tok.value))
             return Always(interval, body) if tok.value == "G" else Eventually(interval, body)
@@ -292,17 +332,18 @@ class FormulaParser(ExprParser):
                     fix="write the until infix: a U[0,5] b",
                 )
             opener = self.take()
-            left = self.iff()
-            if not self.at(","):
-                raise self.error(
-                    "U needs a formula on each side",
-                    tok,
-                    expected="left U[a,b] right",
-                    fix="write the until infix: a U[0,5] b",
-                )
-            self.take()
-            right = self.iff()
-            self.expect_close(")", opener)
+            with self.level(tok):
+                left = self.iff()
+                if not self.at(","):
+                    raise self.error(
+                        "U needs a formula on each side",
+                        tok,
+                        expected="left U[a,b] right",
+                        fix="write the until infix: a U[0,5] b",
+                    )
+                self.take()
+                right = self.iff()
+                self.expect_close(")", opener)
             return Until(interval, left, right)
         return self.primary()
 
@@ -354,7 +395,8 @@ class FormulaParser(ExprParser):
             self.i = start
             opener = self.take()
             try:
-                inner = self.iff()
+                with self.level(opener):
+                    inner = self.iff()
                 self.expect_close(")", opener)
             except Soft as second:
                 # report the reading that got further through the text
@@ -382,7 +424,7 @@ class FormulaParser(ExprParser):
         if is_var or is_call or (nxt.kind == "op" and nxt.value in CMP_OPS + ARITH_OPS):
             return self.comparison()
         raise self.error(
-            f"unknown name {name!r}",
+            f"unknown name {excerpt(name)}",
             tok,
             expected="a predicate name, a region name, or a comparison such as x >= 1",
             fix=names.unknown_fix(name),
@@ -394,7 +436,7 @@ class FormulaParser(ExprParser):
         nxt = self.peek()
         if nxt.kind == "op" and nxt.value in CMP_OPS + ARITH_OPS:
             raise self.error(
-                f"{tok.value!r} is a formula, not a number: it cannot be compared or used in arithmetic",
+                f"{excerpt(tok.value)} is a formula, not a number: it cannot be compared or used in arithmetic",
                 tok,
                 expected=f"{tok.value} on its own, or a comparison of state variables",
                 fix=f"use {tok.value} as a formula (e.g. F[0,10] {tok.value}), or compare state "

@@ -49,6 +49,15 @@ round brackets, units, negative or reversed bounds. Every error is a
 ``atomic_predicates['o1']``, ``spec``, ``time_unit``), ``position`` (0-based character
 offset into that text), ``expected``, ``fix`` and a ``code``.
 
+Budgets (:class:`~stl_preflight.config.InputLimits`, refused with a ``BudgetError`` that
+names the setting): the texts together at most ``max_spec_chars`` (checked before
+tokenising); nesting at most ``max_nesting_depth`` levels (counted while parsing, across
+predicate references, so the parser itself never nears Python's recursion limit); the
+formula with its references expanded at most ``max_formula_nodes`` nodes, exponents at
+most ``max_exponent`` and every constant finite (measured on the parsed DAG, see
+:mod:`~stl_preflight.stl.budget`). Every tree that a later pass walks comes from here, so
+those passes can recurse without a guard of their own.
+
 Layout: :mod:`~stl_preflight.stl.lexer` (tokens, spellings), :mod:`~stl_preflight.stl.arith`
 (comparisons and arithmetic), :mod:`~stl_preflight.stl.grammar` (formulas, intervals,
 name resolution), this module (the spec JSON and the public functions).
@@ -62,8 +71,10 @@ import re
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from stl_preflight.errors import SpecError
+from stl_preflight.config import InputLimits
+from stl_preflight.errors import SpecError, excerpt
 from stl_preflight.stl.ast import Formula, LooseTemporal, Spec, TimeUnit, is_temporal_free
+from stl_preflight.stl.budget import check_formula, check_texts
 from stl_preflight.stl.grammar import FormulaParser, Names
 from stl_preflight.stl.lexer import is_name
 from stl_preflight.stl.printer import num_text
@@ -99,20 +110,31 @@ def parse_formula(
     regions: Mapping[str, Formula] | None = None,
     state_vars: Sequence[str] = DEFAULT_STATE_VARS,
     where: str = "stl_formula",
+    limits: InputLimits | None = None,
 ) -> Formula:
     """Parse one formula text; names resolve to ``predicates`` texts, then ``regions``."""
-    names = Names(_predicate_texts(predicates or {}), regions, state_vars)
-    return _parse(_text(text, where), names, where)[0]
+    limits = limits if limits is not None else InputLimits()
+    texts = _predicate_texts(predicates or {})
+    text = _text(text, where)
+    check_texts({where: text, **_entry_wheres(texts)}, limits)
+    names = Names(texts, regions, state_vars, limits)
+    formula = _parse(text, names, where)[0]
+    check_formula(formula, limits, where=where)
+    return formula
 
 
 def parse_state_predicate(
-    text: str, state_vars: Sequence[str] = DEFAULT_STATE_VARS, *, where: str = "predicate"
+    text: str,
+    state_vars: Sequence[str] = DEFAULT_STATE_VARS,
+    *,
+    where: str = "predicate",
+    limits: InputLimits | None = None,
 ) -> Formula:
     """Parse a state formula (no temporal operators, no names), e.g. a region's text."""
-    f = parse_formula(text, state_vars=state_vars, where=where)
+    f = parse_formula(text, state_vars=state_vars, where=where, limits=limits)
     if not is_temporal_free(f):
         raise SpecError(
-            f"{text!r} contains a temporal operator; a region predicate holds at one instant",
+            f"{excerpt(text)} contains a temporal operator; a region predicate holds at one instant",
             source=text,
             where=where,
             fix="describe only the set of states, e.g. x >= 1 & x <= 4 & y >= 3 & y <= 5",
@@ -125,7 +147,9 @@ def spec_object(spec: Mapping[str, Any] | str) -> dict[str, Any]:
     """The spec as a plain dict: objects are copied, JSON text (code fences allowed) parsed.
 
     A text that is not a JSON object is taken as the formula itself
-    (``{"stl_formula": text}``), so a bare formula works too.
+    (``{"stl_formula": text}``), so a bare formula works too. JSON nested too deeply for
+    the decoder (it stops itself with a RecursionError) is refused like any formula nested
+    beyond ``max_nesting_depth``.
     """
     if isinstance(spec, Mapping):
         return dict(spec)
@@ -134,6 +158,8 @@ def spec_object(spec: Mapping[str, Any] | str) -> dict[str, Any]:
         return {"stl_formula": text}
     try:
         data = json.loads(text)
+    except RecursionError:
+        raise Names({}, None, ()).too_deep("spec") from None
     except json.JSONDecodeError as exc:
         raise SpecError(
             f"the spec is not valid JSON: {exc.msg}",
@@ -159,13 +185,16 @@ def parse_spec(
     *,
     regions: Mapping[str, Formula] | None = None,
     state_vars: Sequence[str] = DEFAULT_STATE_VARS,
+    limits: InputLimits | None = None,
 ) -> Spec:
     """Parse the paper's spec JSON (a dict or its JSON text) into a :class:`Spec`.
 
     Keys are matched case-insensitively (``STL_formula``); a text that is not a JSON
     object is parsed as a bare formula. Every ``atomic_predicates`` entry is checked,
-    used or not.
+    used or not. ``limits`` (default ``InputLimits()``) are the budgets of the module
+    docstring; beyond them a ``BudgetError``.
     """
+    limits = limits if limits is not None else InputLimits()
     if isinstance(spec, str):
         spec = spec_object(spec)  # a bare formula becomes {"stl_formula": text}
     if not isinstance(spec, Mapping):
@@ -195,10 +224,16 @@ def parse_spec(
             code="bad_value",
         )
     texts = _predicate_texts(raw_preds)
+    check_texts({"stl_formula": formula_text, **_entry_wheres(texts)}, limits)
     time_unit = normalize_time_unit(fields.get("time_unit"))
-    names = Names(texts, regions, state_vars)
+    names = Names(texts, regions, state_vars, limits)
     formula, loose = _parse(formula_text, names, "stl_formula", check_all=True)
+    check_formula(formula, limits, entries=names.cache.values())
     return Spec(formula, tuple(texts.items()), time_unit, source=formula_text, loose=loose)
+
+
+def _entry_wheres(texts: Mapping[str, str]) -> dict[str, str]:
+    return {f"atomic_predicates['{name}']": text for name, text in texts.items()}
 
 
 def _parse(
@@ -210,13 +245,8 @@ def _parse(
         formula = parser.parse_top()
         for name in names.texts if check_all else ():
             names.entry(name)
-    except RecursionError:
-        raise SpecError(
-            "the formula is nested too deeply to parse",
-            where=where,
-            fix="flatten it: write long conjunctions as a & b & c rather than nested parentheses",
-            code="too_deep",
-        ) from None
+    except RecursionError:  # a backstop: the parser counts its depth (Names.depth)
+        raise names.too_deep(where) from None
     return formula, tuple(parser.loose)
 
 
@@ -227,7 +257,7 @@ def normalize_time_unit(value: object) -> TimeUnit:
     unit = _TIME_UNITS.get(str(value).strip().lower()) if isinstance(value, str) else None
     if unit is None:
         raise SpecError(
-            f"unknown time_unit {value!r}",
+            f"unknown time_unit {excerpt(value)}",
             where="time_unit",
             expected='"step" or "s"',
             fix='use "step" (intervals count time steps; the default) or "s" (seconds)',
@@ -242,10 +272,11 @@ def _spec_fields(spec: Mapping[str, Any]) -> dict[str, Any]:
         norm = re.sub(r"[\s\-]+", "_", str(key).strip()).lower()
         if norm not in ALLOWED_KEYS:
             raise SpecError(
-                f"unknown key {key!r} in the spec",
+                f"unknown key {excerpt(key)} in the spec",
                 where="spec",
                 expected="only the keys " + ", ".join(ALLOWED_KEYS),
-                fix=f"remove {key!r}; the spec has exactly the keys " + ", ".join(ALLOWED_KEYS),
+                fix=f"remove {excerpt(key)}; the spec has exactly the keys "
+                + ", ".join(ALLOWED_KEYS),
                 code="unknown_key",
             )
         if norm in out:
@@ -266,7 +297,7 @@ def _predicate_texts(raw: Mapping[str, Any]) -> dict[str, str]:
         where = f"atomic_predicates['{name}']"
         if not is_name(name):
             raise SpecError(
-                f"{name!r} is not a usable predicate name",
+                f"{excerpt(name)} is not a usable predicate name",
                 where="atomic_predicates",
                 fix="use letters, digits and _ starting with a letter (not an operator word "
                 "such as G, F, U, and, not, always)",
@@ -284,7 +315,7 @@ def _predicate_texts(raw: Mapping[str, Any]) -> dict[str, str]:
 def _text(value: object, where: str) -> str:
     if not isinstance(value, str):
         raise SpecError(
-            f"expected a text, got {type(value).__name__} {value!r}",
+            f"expected a text, got {type(value).__name__} {excerpt(value)}",
             where=where,
             fix='write the formula as one string, e.g. "x >= 1 & x <= 4"',
             code="bad_value",
