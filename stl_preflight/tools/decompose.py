@@ -156,7 +156,7 @@ def decompose_stl(
 
         m = load_mission(mission, settings=settings)
         mission_name = m.name
-        parsed = parse_for_mission(data, m)
+        parsed = parse_for_mission(data, m, limits=settings.limits)
         decomposition = decompose(
             parsed,
             level,
@@ -167,7 +167,7 @@ def decompose_stl(
     else:
         from stl_preflight.stl.parser import parse_spec
 
-        parsed = parse_spec(data)
+        parsed = parse_spec(data, limits=settings.limits)
         decomposition = decompose(parsed, level)
 
     pieces = [

@@ -52,7 +52,7 @@ from stl_preflight.reach.report import (
 )
 from stl_preflight.reach.solver import ProgressFn, enable_compilation_cache
 from stl_preflight.reach.surfaces import AvoidRegion, rho
-from stl_preflight.reach.tubes import Obstacle, ReachContext, horizon_steps, nnf
+from stl_preflight.reach.tubes import Obstacle, ReachContext, Unsupported, horizon_steps, nnf
 from stl_preflight.reach.verdicts import Tolerance
 from stl_preflight.stl.ast import (
     Eventually,
@@ -67,7 +67,7 @@ from stl_preflight.stl.ast import (
 from stl_preflight.stl.decompose import Decomposition, Subformula, decompose
 from stl_preflight.stl.printer import to_text
 from stl_preflight.store import Store
-from stl_preflight.tools.common import check_level
+from stl_preflight.tools.common import check_level, picture_path
 
 Pictures = Literal["infeasible", "all", "none"] | Sequence[str]
 
@@ -87,8 +87,8 @@ def check_feasibility(
     timings: dict[str, float] = {}
     t_all = time.perf_counter()
     level = check_level(level)
-    m = load_mission(mission)
-    sp = parse_for_mission(spec, m)
+    m = load_mission(mission, settings=settings)
+    sp = parse_for_mission(spec, m, limits=settings.limits)
     x0 = start_state(m, start)
     timings["parse_s"] = time.perf_counter() - t_all
     t = time.perf_counter()
@@ -488,7 +488,7 @@ class _Run:
                 try:
                     g = nnf(sub.formula)
                     out = grid_check(g, self.env, self.context(pick_model(g, self.env)))
-                except (ValueError, TypeError):
+                except (ValueError, TypeError, Unsupported):  # no tube to draw (e.g. ¬(p U q))
                     continue
                 if out.values is None or out.ctx is None:
                     continue
@@ -499,9 +499,9 @@ class _Run:
             tgt = reach_target(nnf(sub.formula)) if _nnf_ok(sub.formula) else None
             if tgt is not None:
                 target = out.ctx.surface(tgt[0])
-            name = f"{self.mission.name}-{_slug(sub.text)}-{out.ctx.method}.png"
+            name = f"{self.mission.name}-{_slug(sub.text)}-{out.ctx.method}"
             path = render_tube(
-                Path(self.settings.pictures_dir) / name, self.mission, out.ctx.grid, out.values, self.x0,
+                picture_path(self.settings, name), self.mission, out.ctx.grid, out.values, self.x0,
                 title=f"{sub.id}: {sub.text} — {r.verdict}", target=target, highlight=blocked,
             )  # fmt: skip
             r.picture = str(path)

@@ -177,7 +177,7 @@ def plan_mission(
             fix="use objective='min_effort' (default), 'max_robustness' or 'earliest'",
             code="bad_objective",
         )
-    m = load_mission(mission)
+    m = load_mission(mission, settings=settings)
     parsed, raw = _as_spec(spec, m)
     from stl_preflight.mission.geometry import set_size
 
