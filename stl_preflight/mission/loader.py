@@ -208,7 +208,10 @@ def _fix_for(error: Mapping[str, Any]) -> str:
     if kind == "finite_number":
         return "give a finite number (not NaN or Infinity)"
     if kind in ("greater_than", "greater_than_equal"):
-        return "give a larger (positive) value"
+        limit = error.get("ctx", {}).get("ge", error.get("ctx", {}).get("gt"))
+        return (
+            f"give a larger value (at least {limit})" if limit else "give a larger (positive) value"
+        )
     if kind in ("less_than", "less_than_equal"):
         limit = error.get("ctx", {}).get("le", error.get("ctx", {}).get("lt"))
         return (
@@ -301,10 +304,7 @@ def _nesting_depth(data: Any, limit: int) -> int:
 
 
 def _check_size(data: Mapping[str, Any], source: str, limits: InputLimits) -> None:
-    """Nesting depth and region count, before the validator walks the data."""
-    depth = _nesting_depth(data, limits.max_nesting_depth)
-    if depth > limits.max_nesting_depth:
-        raise _too_deep(source, f"more than {limits.max_nesting_depth}", limits)
+    """Region count, then nesting depth, before the validator walks the data."""
     regions = data.get("regions")
     if isinstance(regions, list | tuple) and len(regions) > limits.max_regions:
         raise BudgetError(
@@ -317,6 +317,9 @@ def _check_size(data: Mapping[str, Any], source: str, limits: InputLimits) -> No
             estimate=len(regions),
             limit=limits.max_regions,
         )
+    depth = _nesting_depth(data, limits.max_nesting_depth)
+    if depth > limits.max_nesting_depth:
+        raise _too_deep(source, f"more than {limits.max_nesting_depth}", limits)
 
 
 def _validate(data: Any, source: str, limits: InputLimits) -> Mission:

@@ -7,7 +7,7 @@ windows, the vehicle model with its speed and acceleration bounds, the start sta
 
 Every number must be finite (``NaN``/``Infinity`` are refused by pydantic's
 ``allow_inf_nan=False``), and the physical ones must lie in ranges a drone mission can
-have: coordinates within ±1000 km (:data:`MAX_COORD_M`), a time step of at most an hour,
+have: coordinates within ±1000 km (:data:`MAX_COORD_M`), a time step of 1 ms to an hour,
 at most a million steps, speeds and accelerations of at most 1000 m/s and m/s². Outside
 them the downstream maths stops meaning anything (an infinite workspace has no grid, an
 infinite speed divides by zero, a 10¹² s step makes the planner's big-M constants
@@ -32,7 +32,8 @@ _CLOCK = re.compile(r"^([01]?\d|2[0-3]):([0-5]\d)$")
 
 #: the largest coordinate (m) of a workspace, region or start: 1000 km
 MAX_COORD_M = 1e6
-#: the longest time step (s) and the most steps of a mission
+#: the shortest and longest time step (s) and the most steps of a mission
+MIN_TIME_STEP_S = 1e-3
 MAX_TIME_STEP_S = 3600.0
 MAX_HORIZON_STEPS = 1_000_000
 #: the largest speed (m/s) and acceleration (m/s²) bound
@@ -252,7 +253,10 @@ class Mission(_Model):
     description: str = ""
     workspace: Workspace
     time_step_s: float = Field(
-        1.0, gt=0, le=MAX_TIME_STEP_S, description="seconds per STL step (at most an hour)"
+        1.0,
+        ge=MIN_TIME_STEP_S,
+        le=MAX_TIME_STEP_S,
+        description="seconds per STL step (1 ms to an hour)",
     )
     horizon_steps: int = Field(
         ..., ge=1, le=MAX_HORIZON_STEPS, description="steps of the flight (at most a million)"

@@ -222,6 +222,7 @@ def _with(path: str, value: Any) -> dict[str, Any]:
         ("vehicle.max_speed", math.nan, "vehicle.max_speed", "finite number"),
         ("vehicle.max_accel", 1e300, "vehicle.max_accel", "at most 1000"),
         ("time_step_s", 1e12, "time_step_s", "at most 3600"),
+        ("time_step_s", 1e-9, "time_step_s", "at least 0.001"),
         ("time_step_s", math.nan, "time_step_s", "finite number"),
         ("horizon_steps", 10**9, "horizon_steps", "at most 1000000"),
         ("start.x", math.nan, "start.x", "finite number"),
