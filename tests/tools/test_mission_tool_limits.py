@@ -107,3 +107,24 @@ def test_million_step_horizon_lints_without_a_per_step_loop(settings: Settings) 
     with pytest.raises(MissionError, match="horizon_steps") as err:
         decompose_stl("F g1", 1, data, settings=settings)
     assert "at most 1000000" in str(err.value)
+
+
+@pytest.mark.skipif(not os.access("/etc/passwd", os.R_OK), reason="needs a readable /etc/passwd")
+def test_prompts_read_missions_through_the_same_allow_list() -> None:
+    """The mission argument of the prompts goes through load_mission: refused, not leaked."""
+    from stl_preflight.prompts.feedback import explain_infeasibility_prompt
+    from stl_preflight.prompts.translate import translate_command_prompt
+
+    lines = [ln for ln in Path("/etc/passwd").read_text().splitlines() if len(ln) >= 8]
+    with pytest.raises(MissionError, match="not an allowed mission file") as err:
+        translate_command_prompt("fly to g1", "/etc/passwd")
+    assert not [ln for ln in lines if ln in str(err.value)]
+    report = {
+        "verdict": "infeasible",
+        "mission": "school-bus",
+        "subformulas": [],
+        "infeasible_ids": [],
+        "original": "F[0,10] g1",
+    }
+    text = explain_infeasibility_prompt(report, mission="/etc/passwd")
+    assert not [ln for ln in lines if ln in text]
