@@ -90,8 +90,9 @@ def formula_size(*roots: Node, memo: dict[int, FormulaSize] | None = None) -> Fo
 
 
 def check_texts(texts: Mapping[str, str], limits: InputLimits) -> None:
-    """Refuse a spec whose texts (``where`` → text) are longer than ``max_spec_chars`` together."""
-    total = sum(len(t) for t in texts.values())
+    """Refuse a spec whose texts (``where`` → text) are longer than ``max_spec_chars``
+    together; the ``where`` labels count too (they hold the predicate names)."""
+    total = sum(len(w) + len(t) for w, t in texts.items())
     if total > limits.max_spec_chars:
         longest = max(texts, key=lambda k: len(texts[k]))
         raise SpecBudgetError(

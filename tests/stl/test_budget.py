@@ -92,7 +92,8 @@ def test_ten_thousand_way_or_is_refused() -> None:
     text = " | ".join(f"x >= {i}" for i in range(10_000))
     with pytest.raises(SpecBudgetError) as err:
         parse_spec({"stl_formula": text})
-    assert err.value.setting == "max_spec_chars" and err.value.estimate == len(text)
+    assert err.value.setting == "max_spec_chars"
+    assert err.value.estimate == len(text) + len("stl_formula")
     roomy = InputLimits(max_spec_chars=10**6)
     with pytest.raises(SpecBudgetError) as err:
         parse_spec({"stl_formula": text}, limits=roomy)
@@ -211,18 +212,22 @@ def test_huge_formula_is_refused_before_it_is_read() -> None:
     text = "G " + "a" * 10_000_000
     with pytest.raises(SpecBudgetError) as err:
         parse_spec({"stl_formula": text})
-    assert err.value.setting == "max_spec_chars" and err.value.estimate == len(text)
+    assert err.value.setting == "max_spec_chars"
+    assert err.value.estimate == len(text) + len("stl_formula")
     assert len(str(err.value)) < 1000
 
 
-def test_predicate_texts_count_towards_the_size() -> None:
+def test_predicate_texts_and_names_count_towards_the_size() -> None:
     preds = {f"p{i}": "x >= 1 & " * 200 + "x >= 1" for i in range(40)}
     with pytest.raises(SpecBudgetError, match="max_spec_chars"):
         parse_spec({"stl_formula": "p0", "atomic_predicates": preds})
+    names = {f"p{i}_{'n' * 1000}": "x >= 1" for i in range(100)}
+    with pytest.raises(SpecBudgetError, match="max_spec_chars"):
+        parse_spec({"stl_formula": "x >= 1", "atomic_predicates": names})
 
 
 def test_unknown_names_are_echoed_as_short_excerpts() -> None:
-    name = "zq" * 20_000
+    name = "zq" * 15_000
     preds = {f"entry{i}_{'n' * 80}": "x >= 1" for i in range(100)}
     with pytest.raises(SpecError) as err:
         parse_spec(
@@ -231,7 +236,7 @@ def test_unknown_names_are_echoed_as_short_excerpts() -> None:
     text = str(err.value)
     assert err.value.code == "unknown_name" and err.value.position == 7
     assert name not in text and len(text) < 3000
-    assert "40,000 characters" in text and "(70 more)" in text
+    assert "30,000 characters" in text and "(70 more)" in text
 
 
 def test_error_window_points_at_the_position_in_a_long_line() -> None:
