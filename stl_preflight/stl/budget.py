@@ -34,7 +34,7 @@ from stl_preflight.errors import SpecBudgetError, SpecError
 from stl_preflight.stl.ast import BinOp, Expr, Formula, Neg, Num, Predicate, Var, children
 from stl_preflight.stl.printer import expr_text
 
-__all__ = ["FormulaSize", "check_formula", "check_texts", "formula_size"]
+__all__ = ["FormulaSize", "check_formula", "check_texts", "formula_size", "too_deep"]
 
 Node: TypeAlias = Formula | Expr
 
@@ -89,6 +89,24 @@ def formula_size(*roots: Node, memo: dict[int, FormulaSize] | None = None) -> Fo
     return best
 
 
+def too_deep(where: str, limit: int, depth: int | None = None) -> SpecBudgetError:
+    """The refusal of a spec nested deeper than ``limit`` (``depth`` if it was measured;
+    the parser stops at ``limit + 1`` without measuring further)."""
+    levels = f"{depth:,}" if depth is not None else f"more than {limit}"
+    return SpecBudgetError(
+        f"the formula nests {levels} levels deep with its predicates resolved (brackets, "
+        f"operators, predicate references and arithmetic each count one); the limit is "
+        f"max_nesting_depth = {limit}",
+        where=where,
+        fix="flatten it: write long conjunctions as a & b & c rather than nesting them, "
+        "and do not chain predicates that refer to one another many times over",
+        code="too_deep",
+        setting="max_nesting_depth",
+        estimate=depth if depth is not None else limit + 1,
+        limit=limit,
+    )
+
+
 def check_texts(texts: Mapping[str, str], limits: InputLimits) -> None:
     """Refuse a spec whose texts (``where`` → text) are longer than ``max_spec_chars``
     together; the ``where`` labels count too (they hold the predicate names)."""
@@ -123,18 +141,7 @@ def check_formula(
     extra = formula_size(*others, memo=memo)
     nodes, depth = max(size.nodes, extra.nodes), max(size.depth, extra.depth)
     if depth > limits.max_nesting_depth:
-        raise SpecBudgetError(
-            f"the formula nests {depth:,} levels deep with its predicates expanded "
-            f"(operators, predicate references and arithmetic each count one); the limit is "
-            f"max_nesting_depth = {limits.max_nesting_depth}",
-            where=where,
-            fix="flatten it: write long conjunctions as a & b & c rather than nesting them, "
-            "and do not chain predicates that refer to one another many times over",
-            code="too_deep",
-            setting="max_nesting_depth",
-            estimate=depth,
-            limit=limits.max_nesting_depth,
-        )
+        raise too_deep(where, limits.max_nesting_depth, depth)
     if nodes > limits.max_formula_nodes:
         raise SpecBudgetError(
             f"the formula has {float(nodes):.3g} nodes with its predicate references "

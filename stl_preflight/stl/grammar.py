@@ -43,6 +43,7 @@ from stl_preflight.stl.ast import (
     Var,
     is_temporal_free,
 )
+from stl_preflight.stl.budget import too_deep
 from stl_preflight.stl.lexer import FUNCTIONS, Token
 from stl_preflight.stl.printer import num_text
 
@@ -85,19 +86,7 @@ class Names:
         self.depth = 0
 
     def too_deep(self, where: str) -> SpecBudgetError:
-        limit = self.limits.max_nesting_depth
-        return SpecBudgetError(
-            f"the formula nests more than {limit} levels deep (brackets, operators and "
-            f"predicates that refer to predicates each count one); the limit is "
-            f"max_nesting_depth = {limit}",
-            where=where,
-            fix="flatten it: write long conjunctions as a & b & c rather than nesting them, "
-            "and do not chain predicates that refer to one another many times over",
-            code="too_deep",
-            setting="max_nesting_depth",
-            estimate=limit + 1,
-            limit=limit,
-        )
+        return too_deep(where, self.limits.max_nesting_depth)
 
     def entry(self, name: str, at: tuple[ExprParser, Token] | None = None) -> Formula | Expr:
         """The parsed entry ``name``; ``at`` (parser, token) locates the reference."""

@@ -74,7 +74,7 @@ from typing import Any
 from stl_preflight.config import InputLimits
 from stl_preflight.errors import SpecError, excerpt
 from stl_preflight.stl.ast import Formula, LooseTemporal, Spec, TimeUnit, is_temporal_free
-from stl_preflight.stl.budget import check_formula, check_texts
+from stl_preflight.stl.budget import check_formula, check_texts, too_deep
 from stl_preflight.stl.grammar import FormulaParser, Names
 from stl_preflight.stl.lexer import is_name
 from stl_preflight.stl.printer import num_text
@@ -159,7 +159,7 @@ def spec_object(spec: Mapping[str, Any] | str) -> dict[str, Any]:
     try:
         data = json.loads(text)
     except RecursionError:
-        raise Names({}, None, ()).too_deep("spec") from None
+        raise too_deep("spec", InputLimits().max_nesting_depth) from None
     except json.JSONDecodeError as exc:
         raise SpecError(
             f"the spec is not valid JSON: {exc.msg}",
