@@ -58,7 +58,7 @@ class InputLimits:
     max_formula_nodes: int = 20_000
     max_spec_chars: int = 50_000
     max_exponent: float = 16.0
-    max_regions: int = 1_000
+    max_regions: int = 200
     max_mission_bytes: int = 1 << 20
 
 

@@ -221,6 +221,9 @@ def _fix_for(error: Mapping[str, Any]) -> str:
         )
     if kind == "string_too_long":
         return "give a shorter text"
+    if kind == "too_long":
+        limit = error.get("ctx", {}).get("max_length")
+        return f"give at most {limit} items" if limit is not None else "give fewer items"
     if kind == "string_pattern_mismatch":
         return "use a name made of letters, digits and _ that starts with a letter or _ (e.g. o1, goal_a)"
     if kind.startswith("string"):

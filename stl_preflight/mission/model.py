@@ -8,7 +8,8 @@ windows, the vehicle model with its speed and acceleration bounds, the start sta
 Every number must be finite (``NaN``/``Infinity`` are refused by pydantic's
 ``allow_inf_nan=False``), and the physical ones must lie in ranges a drone mission can
 have: coordinates within ±1000 km (:data:`MAX_COORD_M`), a time step of 1 ms to an hour,
-at most a million steps, speeds and accelerations of at most 1000 m/s and m/s². Outside
+at most a million steps, speeds and accelerations of at most 1000 m/s and m/s², polygons of
+at most 256 vertices. Outside
 them the downstream maths stops meaning anything (an infinite workspace has no grid, an
 infinite speed divides by zero, a 10¹² s step makes the planner's big-M constants
 meaningless to a floating-point solver), so the mission is refused here, with a fix,
@@ -38,6 +39,8 @@ MAX_TIME_STEP_S = 3600.0
 MAX_HORIZON_STEPS = 1_000_000
 #: the largest speed (m/s) and acceleration (m/s²) bound
 MAX_RATE = 1000.0
+#: the most vertices of a polygon region (each is a half-plane in every check and plan)
+MAX_POLYGON_VERTICES = 256
 
 
 def _coords_ok(values: tuple[float, ...], what: str) -> None:
@@ -182,7 +185,9 @@ class Region(_Model):
     name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$", max_length=100)
     role: Role = "area"
     box: tuple[float, ...] | None = None
-    polygon: tuple[tuple[float, float], ...] | None = None
+    polygon: tuple[tuple[float, float], ...] | None = Field(
+        None, max_length=MAX_POLYGON_VERTICES, description="convex polygon [[x, y], ...]"
+    )
     predicate: str | None = None
     active: tuple[tuple[float, float], ...] | None = None
     active_clock: tuple[tuple[str, str], ...] | None = None

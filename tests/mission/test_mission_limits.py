@@ -141,10 +141,10 @@ def test_syntax_and_validation_errors_show_short_excerpts(tmp_path: Path) -> Non
     with pytest.raises(MissionError, match="remove this field") as err:
         load_mission({**TINY, key: 1}, settings=settings)
     assert key not in str(err.value) and len(str(err.value)) < 2000
-    many = {**TINY, "regions": [{"name": f"r{i}", "box": [1, 0, 0, 1]} for i in range(500)]}
-    with pytest.raises(MissionError, match="and 480 more") as err:
+    many = {**TINY, "regions": [{"name": f"r{i}", "box": [1, 0, 0, 1]} for i in range(150)]}
+    with pytest.raises(MissionError, match="and 130 more") as err:
         load_mission(many, settings=settings)
-    assert "500 problem(s)" in str(err.value)
+    assert "150 problem(s)" in str(err.value)
 
 
 # --------------------------------------------------------------------------- sizes
@@ -159,10 +159,10 @@ def test_region_count_is_refused_before_validation(tmp_path: Path) -> None:
 
 
 def test_duplicate_region_names_at_the_limit(tmp_path: Path) -> None:
-    regions = [{"name": f"r{i % 500}", "box": [0, 1, 0, 1]} for i in range(1000)]
+    regions = [{"name": f"r{i % 100}", "box": [0, 1, 0, 1]} for i in range(Settings().max_regions)]
     with pytest.raises(MissionError, match="region names must be unique") as err:
         load_mission({**TINY, "regions": regions}, settings=_settings(tmp_path))
-    assert "'r0'" in str(err.value) and "'r499'" in str(err.value)
+    assert "'r0'" in str(err.value) and "'r99'" in str(err.value)
 
 
 def _deep_list(levels: int) -> Any:
@@ -229,6 +229,13 @@ def _with(path: str, value: Any) -> dict[str, Any]:
         ("regions.1.active", [[0, math.inf]], "regions[1] (o1).active[0][1]", "finite number"),
         ("regions.1.active", [[math.nan, 5]], "regions[1] (o1).active[0][0]", "finite number"),
         ("regions.1.box", [1, 4, 3, 1e300], "regions[1] (o1)", "within"),
+        ("regions.1.box", list(range(100_000)), "regions[1] (o1)", "100000 numbers"),
+        (
+            "regions.4.polygon",
+            [[0, 0], [1, 0], [1, 1]] * 100,
+            "regions[4] (g1).polygon",
+            "at most 256",
+        ),
     ],
 )
 def test_non_finite_and_absurd_numbers_are_refused(
