@@ -72,14 +72,18 @@ from stl_preflight.mission.model import Mission, Workspace
 from stl_preflight.stl.ast import (
     Always,
     And,
+    BinOp,
     Eventually,
     Formula,
+    Neg,
     Not,
+    Num,
     Or,
     Predicate,
     Ref,
     Spec,
     Until,
+    Var,
     expr_vars,
     is_temporal_free,
     refs,
@@ -404,20 +408,20 @@ def _compare_region(
 
 
 def _entries(ctx: _Ctx, regions: Mapping[str, Formula]) -> dict[str, Formula]:
-    """Every formula entry of atomic_predicates → its parsed body (expression aliases skipped)."""
-    from stl_preflight.stl.parser import parse_formula
+    """Every formula entry of atomic_predicates → its parsed body (expression aliases skipped).
 
-    texts = ctx.spec.predicate_dict()
-    out: dict[str, Formula] = {}
-    for name in texts:
-        try:
-            f = parse_formula(
-                name, predicates=texts, regions=regions, state_vars=ctx.mission.state_vars
-            )
-        except SpecError:
-            continue  # an expression alias ("vx": "dx/dt") or a broken entry
-        out[name] = f.body if isinstance(f, Ref) and f.name == name else f
-    return out
+    The spec was parsed already (every entry, used or not), so this cannot fail on a spec
+    from ``parse_spec``; a hand-built ``Spec`` whose entries do not parse gets no entries.
+    """
+    from stl_preflight.stl.parser import parse_entries
+
+    try:
+        parsed = parse_entries(
+            ctx.spec.predicate_dict(), regions=regions, state_vars=ctx.mission.state_vars
+        )
+    except SpecError:
+        return {}
+    return {name: f for name, f in parsed.items() if not isinstance(f, (Num, Var, Neg, BinOp))}
 
 
 def _used_names(spec: Spec) -> set[str]:

@@ -114,7 +114,8 @@ def check_texts(texts: Mapping[str, str], limits: InputLimits) -> None:
     if total > limits.max_spec_chars:
         longest = max(texts, key=lambda k: len(texts[k]))
         raise SpecBudgetError(
-            f"the spec's texts are {total:,} characters long ({longest}: {len(texts[longest]):,}); "
+            f"the spec's {len(texts):,} texts (the formula and the predicate entries, names "
+            f"included) are {total:,} characters long, the longest {len(texts[longest]):,}; "
             f"the limit is max_spec_chars = {limits.max_spec_chars:,}",
             where=longest,
             fix="write the mission as a short formula over named predicates and map regions "

@@ -73,7 +73,15 @@ from typing import Any
 
 from stl_preflight.config import InputLimits
 from stl_preflight.errors import SpecError, excerpt
-from stl_preflight.stl.ast import Formula, LooseTemporal, Spec, TimeUnit, is_temporal_free
+from stl_preflight.stl.ast import (
+    BoolConst,
+    Expr,
+    Formula,
+    LooseTemporal,
+    Spec,
+    TimeUnit,
+    is_temporal_free,
+)
 from stl_preflight.stl.budget import check_formula, check_texts, too_deep
 from stl_preflight.stl.grammar import FormulaParser, Names
 from stl_preflight.stl.lexer import is_name
@@ -83,6 +91,7 @@ __all__ = [
     "ALLOWED_KEYS",
     "DEFAULT_STATE_VARS",
     "normalize_time_unit",
+    "parse_entries",
     "parse_formula",
     "parse_spec",
     "parse_state_predicate",
@@ -121,6 +130,30 @@ def parse_formula(
     formula = _parse(text, names, where)[0]
     check_formula(formula, limits, where=where)
     return formula
+
+
+def parse_entries(
+    predicates: Mapping[str, str],
+    *,
+    regions: Mapping[str, Formula] | None = None,
+    state_vars: Sequence[str] = DEFAULT_STATE_VARS,
+    limits: InputLimits | None = None,
+) -> dict[str, Formula | Expr]:
+    """Every ``atomic_predicates`` entry parsed once, sharing one name table: a formula
+    entry → its body, an expression alias → its expression (linear in the entries, where
+    parsing each name on its own would re-read all of them)."""
+    limits = limits if limits is not None else InputLimits()
+    texts = _predicate_texts(predicates)
+    check_texts(_entry_wheres(texts), limits)
+    names = Names(texts, regions, state_vars, limits)
+    out: dict[str, Formula | Expr] = {}
+    try:
+        for name in texts:
+            out[name] = names.entry(name)
+    except RecursionError:  # a backstop: the parser counts its depth (Names.depth)
+        raise names.too_deep("atomic_predicates") from None
+    check_formula(BoolConst(True), limits, where="atomic_predicates", entries=out.values())
+    return out
 
 
 def parse_state_predicate(

@@ -21,7 +21,7 @@ from stl_preflight.errors import BudgetError, SpecBudgetError, SpecError
 from stl_preflight.stl.ast import BinOp, Expr, Formula, Neg, Num, Predicate, Var, children
 from stl_preflight.stl.budget import formula_size
 from stl_preflight.stl.decompose import decompose
-from stl_preflight.stl.parser import parse_formula, parse_spec
+from stl_preflight.stl.parser import parse_entries, parse_formula, parse_spec
 from stl_preflight.stl.printer import to_text
 from stl_preflight.stl.robustness import robustness_at
 from tests.stl.strategies import formulas
@@ -261,3 +261,16 @@ def test_deep_json_and_deep_values_are_refused() -> None:
     with pytest.raises(SpecError, match="unknown key") as err:
         parse_spec(json.dumps({"k" * 100_000: 1, "stl_formula": "x >= 1"}))
     assert len(str(err.value)) < 500
+
+
+def test_parse_entries_reads_each_entry_once_like_parse_formula() -> None:
+    """The lint's one-pass entry parse gives what parsing each name on its own gives."""
+    preds = {"a": "x >= 1 & b", "b": "y <= 2", "speed2": "vx^2 + vy^2", "c": "speed2 <= 1"}
+    parsed = parse_entries(preds)
+    assert parsed["speed2"] == parse_formula("vx^2 + vy^2 <= 0").lhs  # type: ignore[union-attr]
+    for name in ("a", "b", "c"):
+        ref = parse_formula(name, predicates=preds)
+        assert parsed[name] == ref.body  # type: ignore[union-attr]
+    many = {f"p{i}": "x >= 1" for i in range(40)} | _doubling(30)["atomic_predicates"]
+    with pytest.raises(SpecBudgetError, match="max_formula_nodes"):
+        parse_entries(many)
