@@ -48,14 +48,16 @@ class InputLimits:
     ``max_formula_nodes`` bounds the size of the formula *as the passes see it*: every
     predicate reference expanded (``p1 = "p2 & p2"`` counts ``p2``'s nodes twice). The
     parser shares one parsed body among all references (a DAG), so the count is computed on
-    the DAG in time linear in its size, without expanding it. ``max_spec_chars`` bounds the
+    the DAG in time linear in its size, without expanding it. The largest real spec we
+    know (bundled examples, stlpy's scenarios, the parser corpus) has 158 nodes; 5,000 (about
+    1,600 comparisons) already takes the lint ~6 s. ``max_spec_chars`` bounds the
     text of the formula and all predicate entries together; ``max_exponent`` the constant
     exponents of ``^`` (``x^2^2^2`` is ``x^16``, ``x^2^2^2^2`` is ``x^65536``); ``max_regions`` and
     ``max_mission_bytes`` a mission's regions and file size.
     """
 
     max_nesting_depth: int = 100
-    max_formula_nodes: int = 20_000
+    max_formula_nodes: int = 5_000
     max_spec_chars: int = 50_000
     max_exponent: float = 16.0
     max_regions: int = 200

@@ -330,12 +330,28 @@ def stationary(f: Formula) -> Formula:
     raise TypeError(f"not an STL formula node: {f!r}")
 
 
+#: grid points evaluated at once by :func:`margin`
+MARGIN_CHUNK = 4096
+
+
 def margin(f: Formula, grid: Grid) -> NDArray[np.float64]:
-    """Robustness of the stationary reading of ``f`` at every grid point (``grid.shape``)."""
+    """Robustness of the stationary reading of ``f`` at every grid point (``grid.shape``).
+
+    The stationary reading has no temporal operator, so each point's value depends on that
+    point alone and the grid is evaluated in chunks of :data:`MARGIN_CHUNK` points: the
+    monitor holds one array per comparison, so a whole 200 × 200 grid (60³ in 3-D) would
+    cost 0.3 MB (1.7 MB) per comparison at once: gigabytes for a formula of a few thousand.
+    """
     from stl_preflight.stl.robustness import robustness
 
-    values = robustness(stationary(f), grid.signals, horizon_steps=1)
-    return values.reshape(grid.shape)
+    g = stationary(f)
+    signals = grid.signals
+    size = int(np.prod(grid.shape))
+    parts = [
+        robustness(g, {k: v[i : i + MARGIN_CHUNK] for k, v in signals.items()}, horizon_steps=1)
+        for i in range(0, size, MARGIN_CHUNK)
+    ]
+    return np.concatenate(parts).reshape(grid.shape)
 
 
 def mask(f: Formula, grid: Grid) -> NDArray[np.bool_]:

@@ -149,3 +149,17 @@ def test_workspace_grid_for_3d_missions() -> None:
         }
     )
     assert set_size(region_formulas(m)["b"], m) == pytest.approx(1.0)
+
+
+def test_grid_margin_in_chunks_equals_the_closed_form() -> None:
+    """The chunked grid evaluation (many chunks on a 200 x 200 grid) gives, point by
+    point, the robustness of a box computed directly: min of the four signed distances."""
+    from stl_preflight.mission.geometry import MARGIN_CHUNK, grid_for, margin
+
+    m = load_mission("school-bus")
+    grid = grid_for(m)
+    assert int(np.prod(grid.shape)) > 5 * MARGIN_CHUNK
+    o1 = region_formulas(m)["o1"]  # box [1, 4, 3, 5]
+    x, y = grid.signals["x"], grid.signals["y"]
+    expected = np.minimum.reduce([x - 1, 4 - x, y - 3, 5 - y]).reshape(grid.shape)
+    np.testing.assert_allclose(margin(o1, grid), expected)

@@ -59,10 +59,10 @@ def test_doubling_predicates_are_refused_with_the_exact_expanded_size() -> None:
 
 
 def test_shared_predicates_within_the_budget_are_fine() -> None:
-    spec = parse_spec(_doubling(10))
-    assert formula_size(spec.formula).nodes == _doubling_nodes(10) <= LIMITS.max_formula_nodes
-    # p0 means x >= 1: the decomposition is one piece (1024 copies, deduplicated)
-    assert [s.text for s in decompose(spec, 1).subformulas] == ["G[0,5] p10"]
+    spec = parse_spec(_doubling(9))
+    assert formula_size(spec.formula).nodes == _doubling_nodes(9) <= LIMITS.max_formula_nodes
+    # p0 means x >= 1: the decomposition is one piece (512 copies, deduplicated)
+    assert [s.text for s in decompose(spec, 1).subformulas] == ["G[0,5] p9"]
 
 
 def _count(n: Formula | Expr) -> tuple[int, int]:
