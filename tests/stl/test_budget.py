@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 import pytest
 from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from stl_preflight.config import InputLimits
 from stl_preflight.errors import BudgetError, SpecBudgetError, SpecError
@@ -274,3 +275,23 @@ def test_parse_entries_reads_each_entry_once_like_parse_formula() -> None:
     many = {f"p{i}": "x >= 1" for i in range(40)} | _doubling(30)["atomic_predicates"]
     with pytest.raises(SpecBudgetError, match="max_formula_nodes"):
         parse_entries(many)
+
+
+_HOSTILE = ["!", "(", ")", "G[0,1] ", "F[0,1] ", " U[0,1] ", " -> ", " <-> ", " & ", " | ", "-"]
+_HOSTILE += ["x", " >= ", "1", "^2", "^", "p", "q", "1e300", " * ", "/0", "[", "]"]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from(_HOSTILE), st.integers(1, 400)), min_size=1, max_size=8))
+def test_repeated_hostile_pieces_give_a_tree_or_a_spec_error(parts: list[tuple[str, int]]) -> None:
+    """Long runs of one piece (the shapes of issue 18): a parse or a SpecError with a fix,
+    never RecursionError/OverflowError/ZeroDivisionError; what parses prints and decomposes."""
+    text = "".join(piece * times for piece, times in parts)
+    preds = {"p": "q & q", "q": "x >= 1 | y <= 2"}
+    try:
+        spec = parse_spec({"stl_formula": text, "atomic_predicates": preds})
+    except SpecError as exc:
+        assert exc.fix
+        return
+    assert parse_formula(to_text(spec.formula), predicates=preds) == spec.formula
+    decompose(spec, 2)
