@@ -1,7 +1,7 @@
 """Input budgets of a parsed formula: its expanded size, its depth, its numbers.
 
-Every pass over a formula (printer, decomposition, lint, robustness, tubes, the MILP
-encoders) walks the *expanded* tree: a predicate reference means its body, wherever it is
+Most passes over a formula (printer, decomposition, lint, tubes, the MILP encoders)
+walk the *expanded* tree: a predicate reference means its body, wherever it is
 referenced. The parser does not copy bodies: every reference to an ``atomic_predicates``
 entry holds the one parsed body, so the parsed formula is a DAG whose size is linear in
 the text. Expanded, it can be exponential (``p1 = "p2 & p2"``, ``p2 = "p3 & p3"``, …: 40
