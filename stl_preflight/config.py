@@ -24,12 +24,16 @@ def default_missions_dirs() -> tuple[Path, ...]:
     """Folders mission files may be read from, besides the bundled missions.
 
     ``STL_PREFLIGHT_MISSIONS_DIR`` (one folder, or several joined by ``os.pathsep``) when it
-    is set, else the working directory the server was started in.
+    is set, else the working directory the server was started in — unless that is the
+    file system's root (where Claude Desktop and other clients often start servers), which
+    would open every ``.yaml``/``.json`` file on the machine: then none but the bundled
+    missions, until the variable names a folder.
     """
     env = os.environ.get("STL_PREFLIGHT_MISSIONS_DIR")
     if env:
         return tuple(Path(p).expanduser() for p in env.split(os.pathsep) if p.strip())
-    return (Path.cwd(),)
+    cwd = Path.cwd()
+    return () if cwd == Path(cwd.anchor) else (cwd,)
 
 
 @dataclass(frozen=True)

@@ -104,6 +104,24 @@ def test_missions_dir_from_the_environment(tmp_path: Path, monkeypatch: pytest.M
         load_mission(str(tmp_path / "cwd.json"), settings=settings)
 
 
+def test_a_server_started_in_the_root_folder_reads_no_files(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # Claude Desktop often starts servers in "/": the working-directory default must not
+    # turn into "every .yaml/.json file on the machine".
+    monkeypatch.delenv("STL_PREFLIGHT_MISSIONS_DIR", raising=False)
+    monkeypatch.chdir("/")
+    settings = Settings(data_dir=tmp_path / "data")
+    assert settings.missions_dirs == ()
+    (tmp_path / "tiny.json").write_text(json.dumps(TINY))
+    with pytest.raises(MissionError, match="not an allowed mission file") as err:
+        load_mission(str(tmp_path / "tiny.json"), settings=settings)
+    assert "STL_PREFLIGHT_MISSIONS_DIR" in str(err.value)
+    assert load_mission("school-bus", settings=settings).name == "school-bus"
+    monkeypatch.chdir(tmp_path)  # any other folder is the default, as documented
+    assert Settings(data_dir=tmp_path / "data").missions_dirs == (tmp_path,)
+
+
 def test_bundled_missions_need_no_folder(tmp_path: Path) -> None:
     settings = _settings(tmp_path)  # no folder at all
     assert load_mission("school-bus", settings=settings).name == "school-bus"
