@@ -41,6 +41,10 @@ class Settings:
     reach_confirm_4d: bool = False
     reach_cache: bool = True
     reach_max_blocking_candidates: int = 6
+    # the exact shortest-path verdict where it applies (reach/exact.py; False: grid only),
+    # and the wall-clock budget of one check_feasibility call's reachability solves (s)
+    reach_exact: bool = True
+    reach_time_limit_s: float = 60.0
     # joint check (check_feasibility plans the conjunction when every piece is feasible)
     joint_check: bool = True
     joint_time_limit_s: float = 20.0

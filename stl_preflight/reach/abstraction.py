@@ -1,9 +1,11 @@
 """Which reachability model checks a piece: the vehicle itself, or a sound abstraction.
 
 **The 2-D speed-limited abstraction of the double integrator.** The double integrator
-``ẍ = a, |a_i| <= a_max, |ẋ_i| <= v_max`` (per axis) moves its position ``p(t)`` along
-a Lipschitz path with ``|ṗ_i(t)| = |v_i(t)| <= v_max``: every position path of the double
-integrator is a path of the single integrator ``ṗ = u, |u_i| <= v_max``. A piece that
+``ẍ = a`` with its speed bound (``|ẋ| <= v_max``, the horizontal norm by default, or
+``|ẋ_i| <= v_max`` per axis) moves its position ``p(t)`` along a Lipschitz path with
+``ṗ(t) = v(t)`` inside the same set: every position path of the double integrator is a
+path of the single integrator ``ṗ = u`` with ``u`` in the vehicle's speed set (the disc
+for ``speed_limit: norm``, the box for ``per_axis``; ``dynamics.control_set``). A piece that
 reads only positions is a property of the position path, so
 
     no single-integrator path satisfies the piece  ⇒  no double-integrator path does.
@@ -80,7 +82,7 @@ def position_model(mission: Mission, settings: Settings) -> Model:
     veh = mission.vehicle
     names = ("x", "y", "z") if veh.is_3d else ("x", "y")
     grid = position_grid(_bounds(mission), names, settings.reach_spacing_m)
-    dyn = SingleIntegrator(len(names), veh.max_speed)
+    dyn = SingleIntegrator(len(names), veh.max_speed, veh.speed_limit)
     accuracy = settings.reach_accuracy_2d
     est = estimate(grid.points, grid.ndim, _substeps(mission, dyn, grid), accuracy)
     kind = f"{len(names)}d"
@@ -102,7 +104,7 @@ def double_integrator_model(mission: Mission, settings: Settings) -> Model:
         _bounds(mission), settings.reach_spacing_4d_m, veh.max_speed, settings.reach_velocity_points
     )
     v_bound = max(abs(grid.lo[2]), abs(grid.hi[2]))
-    dyn = DoubleIntegrator2D(veh.accel, veh.max_speed, v_bound)
+    dyn = DoubleIntegrator2D(veh.accel, veh.max_speed, v_bound, veh.accel_limit)
     est = estimate(grid.points, grid.ndim, _substeps(mission, dyn, grid), settings.reach_accuracy)
     check_grid(est, settings.max_grid_points, "4-D double-integrator grid", "reach_spacing_4d_m")
     dx = max(grid.spacings[:2])

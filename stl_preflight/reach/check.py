@@ -11,7 +11,10 @@ Order (cheapest first, each step decides only when it *proves* its answer):
 3. an invariant that the start already violates: ``G[0,b] p`` with ``rho_p(x0) < 0`` is
    infeasible at step 0 (exact, no grid).
 4. an empty target / one outside the workspace for reach pieces (``target_check``).
-5. the tube on the grid (``tubes.value_at_zero``), looked up at the start by
+5. the exact shortest-path method (``reach.exact``) where the piece is a reach or a
+   reach-avoid among convex polygons for a norm-bounded planar single integrator (for
+   the double integrator's 2-D abstraction: infeasible sound, feasible necessary only);
+6. the tube on the grid (``tubes.value_at_zero``), looked up at the start by
    ``grid.interpolate``; the verdict by ``verdicts.tolerance``.
 """
 
@@ -25,11 +28,18 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from stl_preflight.errors import BudgetError
-from stl_preflight.reach.abstraction import Model
+from stl_preflight.reach import exact
 from stl_preflight.reach.report import PieceVerdict, Reason
 from stl_preflight.reach.solver import interpolate
 from stl_preflight.reach.surfaces import BIG, lipschitz_estimate, rho
-from stl_preflight.reach.tubes import ReachContext, Unsupported, horizon_steps, nnf, value_at_zero
+from stl_preflight.reach.tubes import (
+    ReachContext,
+    Unsupported,
+    clipped_window,
+    horizon_steps,
+    nnf,
+    value_at_zero,
+)
 from stl_preflight.reach.verdicts import EXACT, Tolerance, tolerance
 from stl_preflight.stl.ast import (
     Always,
@@ -46,6 +56,7 @@ from stl_preflight.stl.ast import (
     state_vars,
     walk,
 )
+from stl_preflight.stl.printer import to_text
 
 
 @dataclass
@@ -70,31 +81,72 @@ class Env:
     can_rest: bool
     context_for: Callable[[str], ReachContext]  # "position" | "4d"
     confirm_4d: bool = False
+    use_exact: bool = True
 
     def start_point(self, ctx: ReachContext) -> list[float]:
         return [self.start.get(n, 0.0) for n in ctx.grid.names]
 
 
-def constant_rho(f: Formula, x0: dict[str, float], ctx: ReachContext) -> float:
-    """Robustness of ``f`` on the trajectory that stays at ``x0`` forever."""
-    if is_temporal_free(f):
-        return float(rho(f, x0))
-    if isinstance(f, Ref):
-        return constant_rho(f.body, x0, ctx)
-    if isinstance(f, Not):
-        return -constant_rho(f.arg, x0, ctx)
-    if isinstance(f, And):
-        return min(constant_rho(a, x0, ctx) for a in f.args)
-    if isinstance(f, Or):
-        return max(constant_rho(a, x0, ctx) for a in f.args)
-    if not isinstance(f, (Always, Eventually, Until)):
-        raise TypeError(f"not a formula: {f!r}")
-    a, b = ctx.steps(f.interval)
-    if a > b:
-        return BIG if isinstance(f, Always) else -BIG
-    if isinstance(f, (Always, Eventually)):
-        return constant_rho(f.arg, x0, ctx)
-    return min(constant_rho(f.left, x0, ctx), constant_rho(f.right, x0, ctx))
+def constant_rho(f: Formula, x0: dict[str, float], ctx: ReachContext, at: int = 0) -> float:
+    """Robustness at step ``at`` of ``f`` on the trajectory that stays at ``x0``, with every
+    window cut at the horizon (a window past it: ``G`` true, ``F``/``U`` false).
+
+    On a constant signal a state formula has one value; a temporal one depends on its
+    evaluation step only through the cut, so each operator takes the max (``F``) / min
+    (``G``) over its cut window, memoised per (node, step). ``-BIG`` (no witness) when that
+    would take more than ``_WITNESS_BUDGET`` evaluations.
+    """
+    memo: dict[tuple[int, int], float] = {}
+    count = [0]
+    horizon = ctx.mission.horizon_steps
+
+    def val(g: Formula, k: int) -> float:
+        if is_temporal_free(g):
+            return float(rho(g, x0))
+        if isinstance(g, Ref):
+            return val(g.body, k)
+        if isinstance(g, Not):
+            return -val(g.arg, k)
+        if isinstance(g, And):
+            return min(val(a, k) for a in g.args)
+        if isinstance(g, Or):
+            return max(val(a, k) for a in g.args)
+        if not isinstance(g, (Always, Eventually, Until)):
+            raise TypeError(f"not a formula: {g!r}")
+        key = (id(g), k)
+        if key in memo:
+            return memo[key]
+        a, b = ctx.steps(g.interval)
+        a, b = max(a, 0), min(b, horizon - k)
+        count[0] += max(0, b - a + 1)
+        if count[0] > _WITNESS_BUDGET:
+            raise _TooMuch
+        if a > b:
+            out = BIG if isinstance(g, Always) else -BIG
+        elif isinstance(g, Always):
+            out = min(val(g.arg, k + j) for j in range(a, b + 1))
+        elif isinstance(g, Eventually):
+            out = max(val(g.arg, k + j) for j in range(a, b + 1))
+        else:  # p U q on a constant signal: q at some j in [a, b] and p on [k, k + j]
+            out, held = -BIG, BIG
+            for j in range(b + 1):
+                held = min(held, val(g.left, k + j))
+                if j >= a:
+                    out = max(out, min(held, val(g.right, k + j)))
+        memo[key] = out
+        return out
+
+    try:
+        return val(f, at)
+    except _TooMuch:
+        return -BIG
+
+
+_WITNESS_BUDGET = 200_000
+
+
+class _TooMuch(Exception):
+    pass
 
 
 def start_obstacles(ctx: ReachContext, x0: dict[str, float], hi_s: float) -> list[str]:
@@ -157,7 +209,9 @@ def _check(f: Formula, env: Env, model: str | None) -> Outcome:
         return Outcome(verdict, -r, EXACT, "state", reasons=reasons)
     which = model or pick_model(g, env)
     ctx = env.context_for(which)
-    hi_s = horizon_steps(g, ctx) * ctx.dt
+    if isinstance(g, (Eventually, Until)) and clipped_window(g, ctx, None) is None:
+        return Outcome("infeasible", None, None, "horizon")  # its window lies past the flight
+    hi_s = min(horizon_steps(g, ctx), ctx.mission.horizon_steps) * ctx.dt
     inside = start_obstacles(ctx, x0, 0.0)
     if inside:
         return Outcome(
@@ -169,6 +223,11 @@ def _check(f: Formula, env: Env, model: str | None) -> Outcome:
         if r > 0:
             return Outcome("feasible", -r, EXACT, "witness")
     top = g
+    if isinstance(top, Until) and is_temporal_free(top.left) and float(rho(top.left, x0)) < 0:
+        return Outcome(
+            "infeasible", -float(rho(top.left, x0)), EXACT, "state",
+            reasons=[Reason(kind="start_violates", message="the start does not satisfy the left side of this until, which must hold from step 0")],
+        )  # fmt: skip
     if isinstance(top, Always) and is_temporal_free(top.arg) and ctx.steps(top.interval)[0] == 0:
         a, b = ctx.steps(top.interval)
         r = float(rho(top.arg, x0))
@@ -177,7 +236,54 @@ def _check(f: Formula, env: Env, model: str | None) -> Outcome:
                 "infeasible", -r, EXACT, "state",
                 reasons=[Reason(kind="start_violates", message="the start already violates this invariant at step 0")],
             )  # fmt: skip
-    return grid_check(g, env, ctx)
+    return decide(g, env, ctx)
+
+
+def decide(g: Formula, env: Env, ctx: ReachContext) -> Outcome:
+    """The exact shortest-path verdict where it applies and decides, else the grid's."""
+    out = exact_check(g, env, ctx)
+    if out is None and env.use_exact and exact.shape(g) is None:
+        out = chain_check(g, env, ctx)
+    return out if out is not None else grid_check(g, env, ctx)
+
+
+def chain_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome | None:
+    """Infeasible when a reach that ``g`` implies is proven impossible (``exact.obligations``:
+    "g1, then g2, then g3" must reach g3 by the end of the flight at the latest)."""
+    hit = exact.chain_infeasible(g, ctx, env.start)
+    if hit is None:
+        return None
+    p, k, ev = hit
+    name = p.name if isinstance(p, Ref) else to_text(p)
+    reason = Reason(
+        kind="deadline",
+        message=f"{name} must be reached by step {k} at the latest, and no path reaches it by then",
+    )
+    value = ev.value if math.isfinite(ev.value) else None
+    method = f"{exact.METHOD}-abstraction" if ctx.method.endswith("abstraction") else exact.METHOD
+    return Outcome(
+        "infeasible", value, Tolerance(hi=ev.slack, lo=0.0), method, reasons=[reason], ctx=ctx
+    )
+
+
+def exact_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome | None:
+    """``reach.exact``'s verdict as an outcome; None where it does not apply or is marginal."""
+    ev = exact.decide(g, ctx, env.start) if env.use_exact else None
+    if ev is None or ev.verdict == "marginal":
+        return None
+    abstraction = ctx.method.endswith("abstraction")
+    method = f"{exact.METHOD}-abstraction" if abstraction else exact.METHOD
+    necessary = ev.verdict == "feasible" and abstraction
+    value = ev.value if math.isfinite(ev.value) else None  # no path at all: no number
+    tol = Tolerance(hi=ev.slack, lo=0.0)
+    out = Outcome(ev.verdict, value, tol, method, necessary, ctx=ctx)  # type: ignore[arg-type]
+    if necessary and env.confirm_4d and not _nested(g):
+        try:
+            ctx4 = env.context_for("4d")
+        except BudgetError:
+            return out
+        return grid_check(g, env, ctx4)
+    return out
 
 
 def grid_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome:
@@ -209,6 +315,8 @@ def grid_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome:
 
 
 def _tolerance(g: Formula, ctx: ReachContext) -> Tolerance:
+    """``verdicts.tolerance`` for ``g`` on ``ctx``: the surfaces' Lipschitz constant, the
+    effective spacing and the distance the vehicle can travel within ``g``'s horizon."""
     lip = 1.0
     for h in walk(g):
         if isinstance(h, (Predicate, Ref)) and is_temporal_free(h) and not isinstance(h, BoolConst):
@@ -221,8 +329,6 @@ def _tolerance(g: Formula, ctx: ReachContext) -> Tolerance:
         dv = max(ctx.grid.spacings[2:])
         accel = ctx.dynamics.max_accel if hasattr(ctx.dynamics, "max_accel") else 1.0
         spacing = max(spacing, dv * ctx.speed_limit / accel)
-    return tolerance(spacing, ctx.accuracy, lip, ctx.grid.ndim)
-
-
-def model_tolerance(model: Model) -> float:
-    return tolerance(model.effective_spacing_m, model.accuracy).hi
+    steps = min(horizon_steps(g, ctx), ctx.mission.horizon_steps)
+    travel = ctx.dynamics.max_speed * steps * ctx.dt
+    return tolerance(spacing, travel, lip, ctx.grid.ndim)

@@ -5,6 +5,15 @@ control *minimises* the value: our value functions are negative where the piece 
 satisfied (``h = -rho``), so the vehicle steers towards negative values (reach) and away
 from positive ones (avoid).
 
+**Bound shapes** (``Vehicle.speed_limit`` / ``accel_limit``). ``per_axis``: the control
+set is the box ``[-u, u]^n`` and the Hamiltonian ``min_u ∇V·u = -u·Σ_i |∂_i V|``.
+``norm`` (the default, what drones enforce): the *horizontal* control is the disc
+``|(u_x, u_y)| <= u`` and the vertical one, if any, ``|u_z| <= u`` on its own, so the
+Hamiltonian is ``-u·(|(∂_x V, ∂_y V)| + |∂_z V|)``, attained by the closed-form optimal
+control ``-u·(∂_x V, ∂_y V)/|(∂_x V, ∂_y V)|`` (``HorizontalBall.extreme_point``). The
+Lax-Friedrichs dissipation uses ``max |u_i| = u`` per axis either way (the disc's
+bounding box), which keeps the scheme monotone.
+
 Instances compare equal (and hash) by their parameters, so ``jax.jit`` with the
 dynamics as a static argument reuses one compiled solver for equal models.
 """
@@ -15,26 +24,65 @@ from typing import Any
 
 import hj_reachability as hj
 import jax.numpy as jnp
+from flax import struct
+
+BoundShape = str  # "norm" | "per_axis" (mission.model.Vehicle.speed_limit)
 
 
 def _zero_disturbance() -> hj.sets.Box:
     return hj.sets.Box(jnp.zeros(1), jnp.zeros(1))
 
 
-class SingleIntegrator(hj.ControlAndDisturbanceAffineDynamics):
-    """``dx_i/dt = u_i``, ``|u_i| <= max_speed`` per axis (i = 1..n, n = 2 or 3).
+@struct.dataclass
+class HorizontalBall(hj.sets.BoundedSet):
+    """``{u : |(u_0, u_1)| <= radius, |u_i| <= radius for i >= 2}``: a disc, or a cylinder in 3-D."""
 
-    State ``(x, y[, z])`` in metres, control the velocity in m/s. The control set is a
-    box, so the reachable displacement in time ``T`` is the box ``[-vT, vT]^n``.
+    radius: Any
+    n: int = struct.field(pytree_node=False, default=2)
+
+    def extreme_point(self, direction: Any) -> Any:
+        """The point maximising ``u · direction``: the disc part along the horizontal
+        direction, the vertical part at the sign of its component."""
+        horizontal = self.radius * hj.utils.unit_vector(direction[..., :2])
+        if self.n == 2:
+            return horizontal
+        vertical = jnp.where(direction[..., 2:] < 0, -self.radius, self.radius)
+        return jnp.concatenate([horizontal, vertical], axis=-1)
+
+    @property
+    def bounding_box(self) -> hj.sets.Box:
+        bound = jnp.full(self.n, self.radius)
+        return hj.sets.Box(-bound, bound)
+
+
+def control_set(n: int, bound: float, shape: BoundShape) -> hj.sets.BoundedSet:
+    """The box (``per_axis``) or the horizontal ball (``norm``) of radius ``bound``."""
+    if shape == "per_axis":
+        b = jnp.full(n, bound)
+        return hj.sets.Box(-b, b)
+    if shape == "norm":
+        return HorizontalBall(jnp.float32(bound), n)
+    raise ValueError(f"a bound shape is 'norm' or 'per_axis', not {shape!r}")
+
+
+class SingleIntegrator(hj.ControlAndDisturbanceAffineDynamics):
+    """``dx_i/dt = u_i`` with ``|(u_x, u_y)| <= max_speed`` (``norm``) or ``|u_i| <= max_speed``
+    (``per_axis``), i = 1..n, n = 2 or 3.
+
+    State ``(x, y[, z])`` in metres, control the velocity in m/s. The reachable
+    displacement in time ``T`` is the disc of radius ``vT`` (norm) or the box
+    ``[-vT, vT]^n`` (per axis).
     Also the *speed-limited abstraction* of the double integrator (see
     ``stl_preflight.reach.abstraction``).
     """
 
-    def __init__(self, ndim: int, max_speed: float) -> None:
+    def __init__(self, ndim: int, max_speed: float, limit: BoundShape = "norm") -> None:
         self.n = int(ndim)
         self.max_speed = float(max_speed)
-        bound = jnp.full(self.n, self.max_speed)
-        super().__init__("min", "max", hj.sets.Box(-bound, bound), _zero_disturbance())
+        self.limit = limit
+        super().__init__(
+            "min", "max", control_set(self.n, self.max_speed, limit), _zero_disturbance()
+        )
 
     def open_loop_dynamics(self, state: Any, time: Any) -> Any:
         return jnp.zeros(self.n)
@@ -50,7 +98,7 @@ class SingleIntegrator(hj.ControlAndDisturbanceAffineDynamics):
         return (self.max_speed,) * self.n
 
     def _key(self) -> tuple[Any, ...]:
-        return ("si", self.n, self.max_speed)
+        return ("si", self.n, self.max_speed, self.limit)
 
     def __hash__(self) -> int:
         return hash(self._key())
@@ -59,25 +107,28 @@ class SingleIntegrator(hj.ControlAndDisturbanceAffineDynamics):
         return isinstance(other, SingleIntegrator) and self._key() == other._key()
 
     def __repr__(self) -> str:
-        return f"SingleIntegrator(ndim={self.n}, max_speed={self.max_speed})"
+        return f"SingleIntegrator(ndim={self.n}, max_speed={self.max_speed}, limit={self.limit})"
 
 
 class DoubleIntegrator2D(hj.ControlAndDisturbanceAffineDynamics):
-    """``dx/dt = vx, dy/dt = vy, dvx/dt = ax, dvy/dt = ay``, ``|a_i| <= max_accel``.
+    """``dx/dt = vx, dy/dt = vy, dvx/dt = ax, dvy/dt = ay``, ``|(ax, ay)| <= max_accel``
+    (``accel_limit: norm``) or ``|a_i| <= max_accel`` (``per_axis``).
 
-    State ``(x, y, vx, vy)``. The speed bound ``|v_i| <= max_speed`` is not part of
-    the vector field: it is a *state constraint* of every tube (``tubes.py`` adds
-    ``max_i |v_i| - max_speed`` to the constraint), and the velocity axes of the grid
+    State ``(x, y, vx, vy)``. The speed bound is not part of the vector field: it is a
+    *state constraint* of every tube (``tubes.py`` adds ``|(vx, vy)| - max_speed``, or
+    ``max_i |v_i| - max_speed`` per axis, to the constraint), and the velocity axes of the grid
     extend a margin beyond it so the constraint never touches the grid boundary.
     ``v_bound`` is the largest |v| on the grid (for the CFL estimate).
     """
 
-    def __init__(self, max_accel: float, max_speed: float, v_bound: float) -> None:
+    def __init__(
+        self, max_accel: float, max_speed: float, v_bound: float, limit: BoundShape = "norm"
+    ) -> None:
         self.max_accel = float(max_accel)
         self.max_speed = float(max_speed)
         self.v_bound = float(v_bound)
-        bound = jnp.full(2, self.max_accel)
-        super().__init__("min", "max", hj.sets.Box(-bound, bound), _zero_disturbance())
+        self.limit = limit
+        super().__init__("min", "max", control_set(2, self.max_accel, limit), _zero_disturbance())
 
     def open_loop_dynamics(self, state: Any, time: Any) -> Any:
         return jnp.array([state[2], state[3], 0.0, 0.0])
@@ -92,7 +143,7 @@ class DoubleIntegrator2D(hj.ControlAndDisturbanceAffineDynamics):
         return (self.v_bound, self.v_bound, self.max_accel, self.max_accel)
 
     def _key(self) -> tuple[Any, ...]:
-        return ("di2", self.max_accel, self.max_speed, self.v_bound)
+        return ("di2", self.max_accel, self.max_speed, self.v_bound, self.limit)
 
     def __hash__(self) -> int:
         return hash(self._key())
@@ -101,7 +152,10 @@ class DoubleIntegrator2D(hj.ControlAndDisturbanceAffineDynamics):
         return isinstance(other, DoubleIntegrator2D) and self._key() == other._key()
 
     def __repr__(self) -> str:
-        return f"DoubleIntegrator2D(max_accel={self.max_accel}, max_speed={self.max_speed})"
+        return (
+            f"DoubleIntegrator2D(max_accel={self.max_accel}, max_speed={self.max_speed}, "
+            f"limit={self.limit})"
+        )
 
 
 ReachDynamics = SingleIntegrator | DoubleIntegrator2D

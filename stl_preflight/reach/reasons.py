@@ -38,7 +38,19 @@ from stl_preflight.reach.report import Reason
 from stl_preflight.reach.solver import Problem, Stretch, solve
 from stl_preflight.reach.surfaces import rho, surface
 from stl_preflight.reach.tubes import ReachContext
-from stl_preflight.stl.ast import Eventually, Formula, Until, is_temporal_free, unref
+from stl_preflight.stl.ast import (
+    Always,
+    And,
+    Eventually,
+    Formula,
+    Not,
+    Or,
+    Ref,
+    Until,
+    is_temporal_free,
+    unref,
+)
+from stl_preflight.stl.printer import to_text
 
 
 def reach_target(f: Formula) -> tuple[Formula, tuple[int, int] | None, Eventually | Until] | None:
@@ -219,3 +231,44 @@ def earliest_step(
     except _Found:
         return found[0]
     return None
+
+
+def past_horizon(f: Formula, ctx: ReachContext) -> Reason | None:
+    """``past_horizon`` when some interval of ``f`` (evaluated at step 0) runs past the
+    mission's last step: the flight ends there, so what it asks for after that cannot be
+    met. A temporal node spans from the sum of the window starts above and at it to the
+    sum of the window ends."""
+    horizon = ctx.mission.horizon_steps
+    over: list[tuple[int, int, Formula]] = []
+
+    def walk_ends(g: Formula, first: int, last: int) -> None:
+        if isinstance(g, Ref):
+            walk_ends(g.body, first, last)
+        elif isinstance(g, Not):
+            walk_ends(g.arg, first, last)
+        elif isinstance(g, (And, Or)):
+            for arg in g.args:
+                walk_ends(arg, first, last)
+        elif isinstance(g, (Always, Eventually, Until)):
+            lo, hi = ctx.steps(g.interval)
+            start, end = first + max(0, lo), last + max(0, hi)
+            if end > horizon:
+                over.append((end, start, g))
+            for child in (g.arg,) if isinstance(g, (Always, Eventually)) else (g.left, g.right):
+                walk_ends(child, start, end)
+
+    walk_ends(f, 0, 0)
+    if not over:
+        return None
+    worst = max(end for end, _, _ in over)
+    parts = [
+        f"{to_text(g)} starts at step {start}, {start - horizon} steps after it"
+        if start > horizon
+        else f"{to_text(g)} reaches step {end}, {end - horizon} steps past it"
+        for end, start, g in over
+    ]
+    return Reason(
+        kind="past_horizon", horizon_step=horizon, steps_past_horizon=worst - horizon,
+        message=(f"the flight ends at step {horizon} (the mission's horizon_steps): "
+                 + "; ".join(parts) + "; within the flight it cannot be met"),
+    )  # fmt: skip

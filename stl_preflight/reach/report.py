@@ -17,6 +17,7 @@ OverallVerdict = Literal["infeasible", "pieces_feasible", "marginal", "feasible"
 ReasonKind = Literal[
     "blocked_by",
     "deadline",
+    "past_horizon",
     "empty_target",
     "target_outside_workspace",
     "start_violates",
@@ -35,13 +36,25 @@ class Reason(BaseModel):
         default_factory=list, description="blocking regions (blocked_by, start_violates)"
     )
     earliest_step: int | None = Field(
-        default=None, description="earliest deadline (step) that makes the reach feasible"
+        default=None,
+        description="no deadline before this step can work (a proven bound); with "
+        "lower_bound false it is also shown feasible (the exact earliest deadline)",
+    )
+    feasible_by_step: int | None = Field(
+        default=None, description="a deadline (step) shown feasible, when one was found"
     )
     never_within_steps: int | None = Field(
         default=None, description="no deadline up to this many steps helps"
     )
     lower_bound: bool = Field(
-        default=False, description="earliest_step is a lower bound (abstraction)"
+        default=False,
+        description="earliest_step is only a lower bound (not shown feasible at that step)",
+    )
+    horizon_step: int | None = Field(
+        default=None, description="past_horizon: the mission's last step (the end of the flight)"
+    )
+    steps_past_horizon: int | None = Field(
+        default=None, description="past_horizon: how many steps the interval runs past it"
     )
     parent_verdict: PieceVerdict | None = None
 
@@ -64,7 +77,8 @@ class SubformulaResult(BaseModel):
         default=False, description="feasible shows a necessary condition only"
     )
     method: str = Field(
-        description="witness | state | 2d-grid | 2d-abstraction | 3d-grid | 4d-grid | target-check"
+        description="witness | state | horizon | shortest-path | shortest-path-abstraction | "
+        "2d-grid | 2d-abstraction | 3d-grid | 4d-grid | target-check"
     )
     reasons: list[Reason] = Field(default_factory=list)
     sentence: str = ""

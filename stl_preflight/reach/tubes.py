@@ -17,10 +17,17 @@ tube. With windows ``[a,b]`` in seconds (``a·dt``, ``b·dt``) and ``T = b·dt``
   ``max(h_C, h_p)`` on ``[0, b]`` (Chen et al. 2018; ``p`` holds up to and at the
   reach time, as in the discrete semantics' ``t'' ∈ [t, t']``).
 * nested temporal operators: the inner formula's value function becomes the outer
-  target/constraint (Chen et al. 2018, composition of value functions). Inner tubes are
-  solved once with the obstacles active during the *whole* span the inner trajectory can
-  occupy (``[a·dt, (b + end(inner))·dt]``); obstacles active only part of that span are
-  dropped there (and kept in the outer tube), which enlarges the inner satisfiable set.
+  target/constraint (Chen et al. 2018, composition of value functions). An inner formula
+  is evaluated at a range of times ``[e0, e1]`` (the sums of the enclosing windows); its
+  tube is solved once with the obstacles active during the *whole* span its trajectory
+  can occupy (``[e0, e1 + b·dt]``, cut at the horizon); obstacles active only part of that
+  span are dropped there (and kept in the outer tube), which enlarges the inner
+  satisfiable set.
+* **the horizon** ``H = horizon_steps·dt`` is the end of the flight: every window is cut
+  at it (``clipped_window``); a window that lies wholly past it makes ``F``/``U`` false and
+  ``G`` true. For an inner formula evaluated over ``[e0, e1]`` the cut takes the larger
+  satisfying set (``F``/``U`` to ``H - e0``, ``G`` to ``H - e1``), so the composition stays
+  an over-approximation (sound for infeasibility), exact for top-level pieces.
 * Boolean combinations: ``h(φ1 ∨ φ2) = min`` (exact: either may be chosen);
   ``h(φ1 ∧ φ2) = max`` of the separately solved tubes (a *necessary* condition: one
   control must serve both, which max does not check — the paper's footnote).
@@ -49,6 +56,7 @@ sound for infeasibility.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -78,7 +86,7 @@ from stl_preflight.stl.ast import (
     is_temporal_free,
 )
 
-VERSION = "tubes-1"
+VERSION = "tubes-2"  # tubes-2: windows cut at the horizon; norm speed sets
 
 
 class Unsupported(Exception):
@@ -161,7 +169,8 @@ class ReachContext:
     cache: ResultCache
     early_stop: bool = True
     removed: frozenset[str] = frozenset()
-    speed_limit: float | None = None  # |v_i| <= speed_limit as a constraint (4-D)
+    speed_limit: float | None = None  # the speed bound as a state constraint (4-D)
+    speed_shape: str = "norm"  # |(vx, vy)| <= speed_limit, or per axis (Vehicle.speed_limit)
     progress: ProgressFn | None = None
     position_names: tuple[str, ...] = ("x", "y")
     solves: list[SolveRecord] = field(default_factory=list)
@@ -185,9 +194,17 @@ class ReachContext:
         return ReachContext(
             self.mission, self.grid, self.dynamics, self.method, self.obstacles, self.time_unit,
             self.accuracy, self.cache, self.early_stop, self.removed | frozenset(names),
-            self.speed_limit, self.progress, self.position_names, self.solves,
+            self.speed_limit, self.speed_shape, self.progress, self.position_names, self.solves,
             self._mesh, self._surfaces, self._digests, self._values,
         )  # fmt: skip
+
+    def extended(self, horizon_steps: int) -> ReachContext:
+        """The same context with the flight ending at ``horizon_steps`` (for deadline
+        suggestions past the mission's horizon: "it would take until step k")."""
+        if horizon_steps <= self.mission.horizon_steps:
+            return self
+        longer = self.mission.model_copy(update={"horizon_steps": int(horizon_steps)})
+        return dataclasses.replace(self, mission=longer)
 
     def steps(self, interval: Interval) -> tuple[int, int]:
         return interval.to_steps(self.time_unit, self.dt, self.mission.horizon_steps)
@@ -210,9 +227,11 @@ class ReachContext:
             regions += outside_slabs(bounds, pad)
             h = avoid_surface(regions, self.mesh, self.position_names)
             if self.speed_limit is not None:
-                speed = (
-                    np.maximum(np.abs(self.mesh["vx"]), np.abs(self.mesh["vy"])) - self.speed_limit
-                )
+                vx, vy = self.mesh["vx"], self.mesh["vy"]
+                if self.speed_shape == "norm":
+                    speed = np.hypot(vx, vy) - self.speed_limit
+                else:
+                    speed = np.maximum(np.abs(vx), np.abs(vy)) - self.speed_limit
                 h = np.maximum(h, speed)
             self._surfaces[key] = h.astype(np.float32)
         return self._surfaces[key]
@@ -334,37 +353,58 @@ def _value(f: Formula, ctx: ReachContext, span: tuple[float, float] | None) -> n
     raise Unsupported(f"no tube for {type(f).__name__}")
 
 
+def clipped_window(
+    f: Always | Eventually | Until, ctx: ReachContext, span: tuple[float, float] | None
+) -> tuple[float, float] | None:
+    """The window of ``f`` in seconds relative to its evaluation time, cut at the horizon.
+
+    The flight ends at ``H = horizon_steps·Δt``: a window ``[a, b]`` evaluated at time ``e``
+    covers ``[e + a, min(e + b, H)]``. ``span = (e0, e1)`` is the range of times ``f`` is
+    evaluated at (None: only 0). One tube serves the whole range, so it takes the window
+    that makes the satisfying set *larger* (an over-approximation, exact at ``e0 = e1``):
+    ``b' = min(b, H - e0)`` for ``F`` and ``U`` (the longest window), ``min(b, H - e1)`` for
+    ``G`` (the shortest). None: the window is empty (``F``/``U`` false, ``G`` true).
+    """
+    e0, e1 = (0.0, 0.0) if span is None else span
+    dt = ctx.dt
+    a, b = ctx.steps(f.interval)
+    end = ctx.mission.horizon_steps * dt - (e1 if isinstance(f, Always) else e0)
+    lo_s, hi_s = max(a, 0) * dt, min(b * dt, end)
+    if a > b or lo_s > hi_s + 1e-9:
+        return None
+    return lo_s, max(lo_s, hi_s)
+
+
 def _temporal(
     f: Always | Eventually | Until, ctx: ReachContext, span: tuple[float, float] | None
 ) -> np.ndarray:
-    dt = ctx.dt
-    a, b = ctx.steps(f.interval)
-    if a > b:  # an empty window: G is vacuously true, F / U false
+    window = clipped_window(f, ctx, span)
+    if window is None:  # an empty window: G is vacuously true, F / U false
         return ctx.const(-BIG if isinstance(f, Always) else BIG)
-    lo_s, hi_s = a * dt, b * dt
+    lo_s, hi_s = window
+    e0, e1 = (0.0, 0.0) if span is None else span
 
-    # inner values: static obstacles over the inner span
-    def inner(g: Formula) -> np.ndarray:
+    # inner values: evaluated at e + [lo, hi]; nested tubes see the obstacles static there
+    def inner(g: Formula, lo: float, hi: float) -> np.ndarray:
         if is_temporal_free(g):
             return ctx.surface(g)
-        base = (0.0, 0.0) if span is None else span
-        inner_span = (base[0] + lo_s, base[1] + hi_s + horizon_steps(g, ctx) * dt)
-        return _value(g, ctx, inner_span)
+        return _value(g, ctx, (e0 + lo, e1 + hi))
 
     if isinstance(f, Eventually):
-        target, path, path_window = inner(f.arg), None, None
+        target, path, path_window = inner(f.arg, lo_s, hi_s), None, None
     elif isinstance(f, Always):
-        target, path, path_window = None, inner(f.arg), (lo_s, hi_s)
+        target, path, path_window = None, inner(f.arg, lo_s, hi_s), (lo_s, hi_s)
     else:
-        p = inner(f.left)
-        target = ctx._combine(np.maximum, inner(f.right), p)
+        p = inner(f.left, 0.0, hi_s)
+        target = ctx._combine(np.maximum, inner(f.right, lo_s, hi_s), p)
         path, path_window = p, (0.0, hi_s)
 
     if span is None:
         constraint_at: Callable[[float], np.ndarray] = lambda t: ctx.avoid(ctx.active(t))  # noqa: E731
         cuts = ctx.change_points(hi_s)
-    else:
-        static = ctx.avoid(ctx.active_throughout(span[0], span[1] + hi_s))
+    else:  # the trajectory of f occupies [e0, e1 + hi_s] (cut at the horizon)
+        end = min(e1 + hi_s, ctx.mission.horizon_steps * ctx.dt)
+        static = ctx.avoid(ctx.active_throughout(e0, max(e0, end)))
         constraint_at = lambda t: static  # noqa: E731
         cuts = set()
     cuts |= {lo_s, hi_s, 0.0}

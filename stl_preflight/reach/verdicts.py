@@ -1,32 +1,39 @@
 """From a grid value to an honest verdict: feasible / infeasible / marginal.
 
 The grid value ``V`` at the start differs from the true value function ``V*`` by the
-scheme's error. Two effects, with spacing ``Δ`` (the largest position spacing; for the
-4-D grid, velocity spacing is converted to metres by the braking time,
-``Δ_eff = max(Δx, Δv · v_max / a_max)``) and ``L`` the Lipschitz constant of the target and
-constraint surfaces (1 for the normalised box/half-plane predicates of a map):
+scheme's error. With ``Δ`` the largest position spacing (for the 4-D grid, velocity
+spacing is converted to metres by the braking time, ``Δ_eff = max(Δx, Δv · v_max /
+a_max)``) and ``L`` the Lipschitz constant of the target and constraint surfaces (1 for
+the normalised box/half-plane predicates of a map):
 
-1. *Monotone first-order schemes* (``reach_accuracy="low"``: Lax-Friedrichs + forward
-   Euler) converge like ``O(√Δ)`` (Crandall & Lions 1984; Souganidis 1985) and their
-   numerical viscosity makes the front *lag*: ``V - V*`` is almost one-sided, positive
-   (pessimistic) by up to ``c·L·√(Δ·ℓ)`` with ``ℓ = 1 m``. On the analytic
-   single-integrator reach tests (``tests/reach/test_reach_shapes.py``; box targets, random
-   starts, horizons 1-4 s) the largest positive error was 0.72 / 0.31 / 0.22 / 0.12 m at
-   Δ = 0.5 / 0.2 / 0.1 / 0.05 m, below ``1.1·√Δ`` = 0.78 / 0.49 / 0.35 / 0.25; the
-   largest negative error was below ``0.03``.
-2. *ENO2/WENO + TVD-RK2/3* (``medium``/``high``) are not monotone and have no general
-   rate, but measured 0.36 / 0.22 / 0.14 m at Δ = 0.5 / 0.2 / 0.1 (below ``0.7·√Δ``) and
-   negative errors below 0.04.
+1. *The error is one-sided and grows with the distance the front travels.* Monotone
+   first-order schemes (``low``: Lax-Friedrichs + forward Euler) converge like ``O(√Δ)``
+   over a fixed horizon (Crandall & Lions 1984; Souganidis 1985) and their numerical
+   viscosity makes the front *lag*, so ``V - V*`` is positive (pessimistic) and
+   accumulates as the front moves: measured against exact answers (box targets at
+   0°/22.5°/45°, distances 1.5-20 m, horizons up to the crossing time; the norm-ball
+   single integrator), the largest error sat at the decision boundary and followed
+   ``0.3·√(Δ·(D + 1 m))`` with ``D = v·T`` the distance the vehicle can travel in the
+   piece's horizon ``T``: 0.07-0.12 / 0.09-0.14 / 0.14-0.19 / 0.19-0.23 / 0.30-0.32 m at
+   D = 1.5 / 3 / 6 / 10 / 20 m and Δ = 0.1 m; 0.15-0.22 / 0.22-0.30 / 0.33-0.38 /
+   0.45-0.49 / 0.64-0.67 m at Δ = 0.25 m (``/tmp``-free rerun: ``bench/verdicts.py
+   --grid-errors``). The per-axis box dynamics err more on diagonals (0.57 m at 10 m,
+   0.85 m at 20 m, Δ = 0.1: ``0.59·√(Δ·(D + 1))``). A distance-free tolerance (the
+   former ``1.1·√Δ``) was therefore exceeded on long diagonal reaches: a conclusive
+   "infeasible" that a plan disproved (issue 10).
+2. Negative errors (optimistic) stayed below 0.04 m in every measurement: the lag does
+   not make the start look reachable.
 
-So, with ``tol_hi = c_acc · L · √(Δ_eff · 1 m)`` (c = 1.1 low, 0.7 otherwise) and
-``tol_lo = max(0.25 · tol_hi, 0.5·L·Δ_eff)`` (interpolation of an L-Lipschitz function on
-cells of size Δ errs by at most ``L·Δ·√n/2``; the lower side also covers that):
+So, with ``C = 0.8`` (a third above the worst measured constant, the box dynamics'),
 
-* ``V > tol_hi``  → infeasible (the true value is positive),
-* ``V < -tol_lo`` → feasible,
-* otherwise       → marginal (numerically undecided: refine the grid, never a guess).
+* ``tol_hi = C · L · √(Δ_eff · (D + 1 m))``: ``V > tol_hi`` → infeasible,
+* ``tol_lo = max(0.25 · 1.1 · L · √Δ_eff, L·Δ_eff·√n / 4)`` (interpolation of an
+  L-Lipschitz function on cells of size Δ errs by at most ``L·Δ·√n/2``; the lower side
+  also covers that): ``V < -tol_lo`` → feasible,
+* otherwise marginal (numerically undecided: refine the grid, never a guess).
 
-``margin`` is ``-V`` (metres of slack); the report gives both tolerances.
+Where a piece admits an exact answer (``reach.exact``) the grid is not used at all.
+``margin`` is ``-V`` (metres of slack); the report gives the upper tolerance.
 """
 
 from __future__ import annotations
@@ -37,7 +44,8 @@ from typing import Literal
 
 Verdict = Literal["feasible", "infeasible", "marginal"]
 
-_C_HI = {"low": 1.1, "medium": 0.7, "high": 0.7, "very_high": 0.7}
+C_HI = 0.8  # see the module doc (worst measured constant 0.59, box dynamics)
+_C_LO = 1.1 * 0.25
 
 
 @dataclass(frozen=True)
@@ -55,11 +63,14 @@ class Tolerance:
         return "marginal"
 
 
-def tolerance(spacing_m: float, accuracy: str, lipschitz: float = 1.0, ndim: int = 2) -> Tolerance:
-    """The marginal band for a grid of effective spacing ``spacing_m`` (see module doc)."""
+def tolerance(
+    spacing_m: float, travel_m: float, lipschitz: float = 1.0, ndim: int = 2
+) -> Tolerance:
+    """The marginal band for a grid of effective spacing ``spacing_m`` on a piece whose
+    vehicle can travel ``travel_m`` metres within its horizon (see module doc)."""
     lip = max(1.0, lipschitz)
-    hi = _C_HI.get(accuracy, 1.1) * lip * math.sqrt(spacing_m)
-    lo = max(0.25 * hi, 0.5 * lip * spacing_m * math.sqrt(ndim) / 2)
+    hi = C_HI * lip * math.sqrt(spacing_m * (max(0.0, travel_m) + 1.0))
+    lo = max(_C_LO * lip * math.sqrt(spacing_m), 0.5 * lip * spacing_m * math.sqrt(ndim) / 2)
     return Tolerance(hi=hi, lo=lo)
 
 

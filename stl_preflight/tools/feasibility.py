@@ -30,16 +30,18 @@ from stl_preflight.mission.lint import lint
 from stl_preflight.mission.loader import load_mission
 from stl_preflight.mission.model import Mission, Start
 from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.reach import exact
 from stl_preflight.reach.abstraction import Model, double_integrator_model, position_model
 from stl_preflight.reach.budget import check_horizon
 from stl_preflight.reach.cache import ResultCache
-from stl_preflight.reach.check import Env, Outcome, check, grid_check, pick_model
+from stl_preflight.reach.check import Env, Outcome, check, decide, grid_check, pick_model
 from stl_preflight.reach.pictures import render_tube
 from stl_preflight.reach.progress import CheckProgress
 from stl_preflight.reach.reasons import (
     blocking,
     candidates,
     earliest_step,
+    past_horizon,
     reach_target,
     target_check,
 )
@@ -295,7 +297,7 @@ class _Run:
         self.models: dict[str, Model] = {}
         veh = mission.vehicle
         can_rest = not veh.is_double or all(abs(x0.get(v, 0.0)) < 1e-12 for v in ("vx", "vy", "vz"))
-        self.env = Env(x0, can_rest, self.context, settings.reach_confirm_4d)
+        self.env = Env(x0, can_rest, self.context, settings.reach_confirm_4d, settings.reach_exact)
 
     def context(self, which: str) -> ReachContext:
         if which not in self._contexts:
@@ -309,7 +311,7 @@ class _Run:
             self._contexts[which] = ReachContext(
                 self.mission, model.grid, model.dynamics, model.method, _obstacles(self.mission, npos),
                 self.spec.time_unit, model.accuracy, self.cache, speed_limit=model.speed_limit,
-                progress=self.progress, position_names=model.grid.names[:npos],
+                speed_shape=self.mission.vehicle.speed_limit, progress=self.progress, position_names=model.grid.names[:npos],
             )  # fmt: skip
         return self._contexts[which]
 
@@ -329,6 +331,10 @@ class _Run:
                     seconds=time.perf_counter() - t0,
                 )
         out = check(f, self.env)
+        if out.verdict == "infeasible":
+            late = past_horizon(f, self.context("position"))
+            if late is not None:
+                out.reasons.append(late)
         if out.verdict == "infeasible" and out.ctx is not None and target is not None:
             out.reasons += self.reach_reasons(f, target[0], target[2], out)
         out.seconds = time.perf_counter() - t0
@@ -340,11 +346,11 @@ class _Run:
         g = nnf(f)
         hi_s = horizon_steps(g, pos) * pos.dt
         a, b = pos.steps(node.interval)
+        b = min(b, self.mission.horizon_steps)  # the flight ends there
         tol = out.tol
 
         def feasible_without(ctx: ReachContext) -> bool:
-            sub = grid_check(g, self.env, ctx)
-            return sub.verdict == "feasible"
+            return decide(g, self.env, ctx).verdict == "feasible"
 
         if isinstance(node, Until) and _deadline_shape(node) and float(rho(node.left, self.x0)) < 0:
             return [Reason(
@@ -371,68 +377,102 @@ class _Run:
     def deadline_reasons(
         self, node: Eventually | Until, p: Formula, a: int, b: int, tol: Tolerance | None
     ) -> list[Reason]:
-        """The earliest deadline for ``F[a,b] p`` / ``left U[a,b] p`` (``reasons.earliest_step``)."""
-        pos = self.context("position")
+        """The earliest deadline for ``F[a,b] p`` / ``left U[a,b] p``, as proven bounds.
+
+        ``earliest_step`` is a step before which no deadline works (every smaller one is
+        proven infeasible); ``feasible_by_step`` a deadline shown feasible. From the exact
+        shortest-path method where it applies (``reach.exact.earliest``), else from the
+        grid: the forward-set estimate (``reasons.earliest_step``) and a bisection with the
+        piece's own tube between the window end (proven infeasible) and that estimate.
+        """
         path = node.left if isinstance(node, Until) else None
         keeping = "" if path is None else f" while keeping {_name(path)}"
         limit = min(
             self.settings.max_horizon_steps, max(2 * self.mission.horizon_steps, 2 * b, b + 10)
         )
-        lo = tol.lo if tol is not None else 0.05
-        k = earliest_step(pos, self.x0, p, a, limit, lo, path=path)
-        bound = self.mission.vehicle.is_double
-        if k is not None and k > b:
-            k, confirmed = self.confirm_deadline(node, a, b, k, limit)
-            bound = bound or not confirmed
-        if k is None:
+        pos = self.context("position").extended(limit)  # deadlines past the horizon too
+        double = self.mission.vehicle.is_double
+        ex = exact.earliest(node, pos, self.x0, limit) if self.settings.reach_exact else None
+        lo: int | None
+        k_ok: int | None = None
+        if ex is not None:
+            lo, proven = ex
+            k_ok = lo if proven and not double else None
+        if ex is None or (lo is not None and k_ok is None and not double):
+            # the exact bound is only a lower bound (obstacles active part of the time): the
+            # grid may prove a later one; both are true bounds, so the larger one holds
+            tol_lo = tol.lo if tol is not None else 0.05
+            est = earliest_step(pos, self.x0, p, a, limit, tol_lo, path=path)
+            g_lo, k_ok = (
+                (None, None) if est is None else self.bracket_deadline(pos, node, a, b, est, limit)
+            )
+            lo = g_lo if ex is None else max(x for x in (lo, g_lo) if x is not None)
+        if lo is None:
             return [Reason(
                 kind="deadline", never_within_steps=limit,
                 message=f"the target cannot be reached{keeping} at any step up to {limit}",
             )]  # fmt: skip
-        if k > b:
-            return [Reason(
-                kind="deadline", earliest_step=k, lower_bound=bound,
-                message=(f"the earliest feasible deadline{keeping} is {'at least ' if bound else ''}"
-                         f"step {k} (the window ends at step {b})"),
-            )]  # fmt: skip
-        return []
+        if lo <= b:
+            return []
+        exact_k = k_ok == lo
+        shown = "" if k_ok is None or exact_k else f"; step {k_ok} is shown feasible"
+        horizon = self.mission.horizon_steps
+        past = f"; the flight ends at step {horizon}" if lo > horizon else ""
+        return [Reason(
+            kind="deadline", earliest_step=lo, feasible_by_step=k_ok, lower_bound=not exact_k,
+            message=(f"no deadline before step {lo} can work{keeping} (the window ends at step {b}"
+                     f"{past}){shown}"),
+        )]  # fmt: skip
 
-    def confirm_deadline(
-        self, node: Eventually | Until, a: int, b: int, k_est: int, limit: int, tries: int = 4
-    ) -> tuple[int, bool]:
-        """The smallest deadline near ``k_est`` at which the tube itself proves the piece
-        feasible, and whether one was found (else ``k_est``, then only a lower bound).
+    def bracket_deadline(
+        self, pos: ReachContext, node: Eventually | Until, a: int, b: int, k_est: int, limit: int,
+        tries: int = 6,
+    ) -> tuple[int, int | None]:  # fmt: skip
+        """``(lo, ok)``: every deadline below ``lo`` is proven infeasible by the tube, and
+        ``ok`` (if found) is proven feasible.
 
-        The forward set of ``earliest_step`` grows from a one-cell ball whose value has a
-        plateau at ``-Δ``; the first-order scheme's diffusion rounds the plateau's edge
-        and makes the front lag (late by about a second on a 0.25 m grid). Feasibility of
-        ``F[a,k]`` / ``U[a,k]`` is monotone in ``k``, so a short walk from the estimate with
-        the verdict's own tube (each try one solve, cached) gives the deadline the check
-        will accept: the one to suggest.
+        ``F[a,k]`` / ``U[a,k]`` is monotone in ``k`` and proven infeasible at ``k = b``; the
+        forward-set estimate ``k_est`` only seeds the search (its front lags on the grid).
+        A bisection over ``(b, ok]`` with the piece's own tube (each try one solve, cached)
+        moves ``lo`` up to one past the largest deadline the tube proves infeasible.
         """
-        pos = self.context("position")
         scale = 1.0 if pos.time_unit == "step" else pos.dt
 
-        def ok(k: int) -> bool:
+        def verdict(k: int) -> str:
             iv = Interval(a * scale, k * scale)
             f = (
                 Eventually(iv, node.arg)
                 if isinstance(node, Eventually)
                 else Until(iv, node.left, node.right)
             )
-            return grid_check(nnf(f), self.env, pos).verdict == "feasible"
+            return decide(nnf(f), self.env, pos).verdict
 
-        k = k_est
-        if ok(k):
-            for _ in range(tries):
-                if k - 1 <= b or not ok(k - 1):
-                    break
-                k -= 1
-            return k, True
-        for k in range(k_est + 1, min(limit, k_est + tries) + 1):
-            if ok(k):
-                return k, True
-        return k_est, False
+        inf_k = b  # proven infeasible
+        ok: int | None = None
+        k = max(k_est, b + 1)
+        for _ in range(tries):  # find a feasible deadline at or above the estimate
+            if k > limit:
+                break
+            v = verdict(k)
+            if v == "feasible":
+                ok = k
+                break
+            if v == "infeasible":
+                inf_k = k
+            k = k + max(1, (k - b) // 2)
+        hi = ok if ok is not None else min(k, limit + 1)
+        for _ in range(tries):  # bisect (inf_k, hi): the first deadline not proven infeasible
+            if hi - inf_k <= 1:
+                break
+            mid = (inf_k + hi) // 2
+            v = verdict(mid)
+            if v == "infeasible":
+                inf_k = mid
+            else:
+                hi = mid
+                if v == "feasible":
+                    ok = mid
+        return inf_k + 1, ok
 
     # ------------------------------------------------------------------ parents
     def parent_check(self, sub: Subformula, r: SubformulaResult) -> ParentCheck:
@@ -595,6 +635,8 @@ def _sentence(sub: Subformula, out: Outcome) -> str:
             f" (it lies in {', '.join(where)})." if where else "."
         )
     parts = []
+    if "past_horizon" in kinds:
+        parts.append(kinds["past_horizon"].message)
     if "blocked_by" in kinds:
         parts.append(f"{' and '.join(kinds['blocked_by'].regions)} block every way to {tname}")
     if "deadline" in kinds:
@@ -602,10 +644,9 @@ def _sentence(sub: Subformula, out: Outcome) -> str:
         top = unref(sub.formula)
         keep = f" while keeping {_name(top.left)}" if isinstance(top, Until) else ""
         if d.earliest_step is not None:
-            parts.append(
-                f"{tname} cannot be reached{keep} before step {d.earliest_step}"
-                + (" (a lower bound from the 2-D abstraction)" if d.lower_bound else "")
-            )
+            parts.append(f"{tname} cannot be reached{keep} before step {d.earliest_step}")
+        elif d.never_within_steps is None:
+            parts.append(d.message)
         elif "blocked_by" not in kinds:
             parts.append(f"{tname} cannot be reached{keep} within {d.never_within_steps} steps")
     if not parts:

@@ -11,14 +11,15 @@ from stl_preflight.mission.model import Mission, Region, Start, Vehicle, Workspa
 
 
 def open_field(*, regions: tuple[Region, ...] = (), start: tuple[float, float] = (2.0, 5.0), horizon: int = 20,
-               model: str = "single_integrator", accel: float | None = None) -> Mission:  # fmt: skip
-    """A 10 x 10 m field, 1 s per step, speed 1 m/s."""
+               model: str = "single_integrator", accel: float | None = None,
+               limit: str = "norm") -> Mission:  # fmt: skip
+    """A 10 x 10 m field, 1 s per step, speed 1 m/s (``limit``: the speed bound's shape)."""
     return Mission(
         name="field",
         workspace=Workspace(x=(0, 10), y=(0, 10)),
         time_step_s=1.0,
         horizon_steps=horizon,
-        vehicle=Vehicle(model=model, max_speed=1.0, max_accel=accel),  # type: ignore[arg-type]
+        vehicle=Vehicle(model=model, max_speed=1.0, max_accel=accel, speed_limit=limit),  # type: ignore[arg-type]
         start=Start(x=start[0], y=start[1]),
         regions=(Region(name="goal", box=(6, 7, 4, 6), role="goal"), *regions),
     )
@@ -34,6 +35,12 @@ def field() -> object:
 def settings(tmp_path: Path) -> Settings:
     """Per-piece verdicts only: the joint planner check has its own tests (tests/tools)."""
     return Settings.for_tests(tmp_path).replace(reach_spacing_m=0.25, joint_check=False)
+
+
+@pytest.fixture
+def grid_settings(settings: Settings) -> Settings:
+    """The grid alone (no exact shortest-path verdicts): for tests of the tubes themselves."""
+    return settings.replace(reach_exact=False)
 
 
 @pytest.fixture(autouse=True)

@@ -14,8 +14,9 @@ from stl_preflight.tools.feasibility import check_feasibility
 
 
 def test_one_long_solve_reports_increasing_progress_per_chunk(
-    settings: Settings, monkeypatch: pytest.MonkeyPatch
+    grid_settings: Settings, monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    settings = grid_settings  # a grid solve reports chunks
     monkeypatch.setattr(reach_progress, "MIN_INTERVAL_S", 0.0)  # every chunk, no thinning
     seen: list[tuple[float, float | None, str]] = []
     report = check_feasibility(

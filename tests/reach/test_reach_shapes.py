@@ -25,8 +25,13 @@ def verdict_of(formula: str, settings: Settings, **kw: object) -> tuple[str, str
 @pytest.mark.parametrize(
     ("deadline", "expected"), [(2, "infeasible"), (8, "feasible"), (4, "marginal")]
 )
-def test_reach_box_at_distance(settings: Settings, deadline: int, expected: str) -> None:
-    assert verdict_of(f"F[0,{deadline}] goal", settings) == (expected, "2d-grid")
+def test_reach_box_at_distance(
+    settings: Settings, grid_settings: Settings, deadline: int, expected: str
+) -> None:
+    assert verdict_of(f"F[0,{deadline}] goal", grid_settings) == (expected, "2d-grid")
+    # the exact shortest path (4 m, straight) agrees; at equality it is marginal (then the grid)
+    method = "2d-grid" if expected == "marginal" else "shortest-path"
+    assert verdict_of(f"F[0,{deadline}] goal", settings) == (expected, method)
 
 
 def test_reach_window_start_is_honoured(settings: Settings) -> None:

@@ -65,10 +65,12 @@ def test_corridor_feasible_example_is_pieces_feasible(settings: Settings) -> Non
     )
     assert report.verdict == "pieces_feasible"
     assert report.infeasible_ids == []
-    # double integrator: the grid pieces were decided on the 2-D abstraction (necessary only)
+    # double integrator: the other pieces were decided on the 2-D abstraction (necessary
+    # only), by the exact shortest path or the grid
     grid_pieces = [p for p in report.subformulas if p.method != "witness"]
     assert grid_pieces and all(
-        p.method == "2d-abstraction" and p.necessary_only for p in grid_pieces
+        p.method in ("2d-abstraction", "shortest-path-abstraction") and p.necessary_only
+        for p in grid_pieces
     )
 
 
@@ -89,8 +91,9 @@ def test_conservative_split_triggers_parent_recheck(settings: Settings, field) -
 
 
 def test_result_cache_recomputes_only_the_edited_piece(
-    settings: Settings, store: Store, field
+    grid_settings: Settings, store: Store, field
 ) -> None:  # type: ignore[no-untyped-def]
+    settings = grid_settings  # the cache holds grid solves
     mission = field()
     first = check_feasibility(
         {"stl_formula": "F[0,8] goal & F[0,9] (x <= 1)"},
@@ -157,9 +160,10 @@ def test_pictures_on_request(settings: Settings, field) -> None:  # type: ignore
     assert len(report.pictures) == 1 and Path(report.pictures[0]).stat().st_size > 1000
 
 
-def test_result_cache_survives_a_restart(settings: Settings, store: Store, field) -> None:  # type: ignore[no-untyped-def]
+def test_result_cache_survives_a_restart(grid_settings: Settings, store: Store, field) -> None:  # type: ignore[no-untyped-def]
     from stl_preflight.reach.cache import clear_memory
 
+    settings = grid_settings  # the cache holds grid solves
     spec = {"stl_formula": "F[0,8] goal"}
     first = check_feasibility(spec, field(), settings=settings, store=store, pictures="none")
     clear_memory()  # what a new process has: only the Store (queued writes land first)

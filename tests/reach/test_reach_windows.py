@@ -22,9 +22,13 @@ def test_wall_active_early_blocks_an_early_deadline(settings: Settings) -> None:
     piece = report.subformulas[0]
     kinds = {r.kind: r for r in piece.reasons}
     assert kinds["blocked_by"].regions == ["wall"]
-    # the wall opens after step 10; from the wall's edge the goal is 3 m further
-    assert kinds["deadline"].earliest_step is not None
-    assert 12 <= kinds["deadline"].earliest_step <= 15
+    # the wall opens after step 10; from the wall's edge the goal is 3 m further: the true
+    # earliest deadline is 13. earliest_step is a proven lower bound (every earlier deadline
+    # is shown infeasible), feasible_by_step a deadline shown feasible: they bracket 13
+    d = kinds["deadline"]
+    assert d.earliest_step is not None and d.feasible_by_step is not None
+    assert 11 <= d.earliest_step <= 13 <= d.feasible_by_step <= 15
+    assert d.lower_bound == (d.earliest_step != d.feasible_by_step)
 
 
 def test_wall_inactive_later_lets_a_late_deadline_through(settings: Settings) -> None:
