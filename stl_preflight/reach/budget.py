@@ -61,3 +61,17 @@ def check_horizon(steps: int, max_steps: int, text: str) -> None:
             ),
             code="horizon_budget",
         )
+
+
+def check_time(est: Estimate, limit_s: float, what: str) -> None:
+    """Refuse a model whose *single* solve is estimated over the wall-clock budget."""
+    if est.seconds > limit_s:
+        raise BudgetError(
+            f"one solve on the {what} grid would take {est.text()}; that is over the budget "
+            f"Settings.reach_time_limit_s={limit_s:g}",
+            fix=(
+                f"raise Settings.reach_time_limit_s to at least {est.seconds:.0f}, or coarsen the "
+                "grid (Settings.reach_spacing_m, reach_spacing_4d_m, reach_velocity_points)"
+            ),
+            code="time_budget",
+        )

@@ -226,7 +226,7 @@ def earliest_step(
     try:
         solve(
             Problem(dist, tuple(stretches)), ctx.grid, ctx.dynamics, accuracy=ctx.accuracy,
-            on_boundary=on_boundary, progress=ctx.progress, label="deadline",
+            on_boundary=on_boundary, progress=ctx.progress, label="deadline", budget=ctx.budget,
         )  # fmt: skip
     except _Found:
         return found[0]

@@ -72,7 +72,11 @@ class SubformulaResult(BaseModel):
     tolerance: float | None = Field(
         default=None, description="|value| below this (upper side) is marginal"
     )
-    conclusive: bool = Field(description="this verdict speaks for the original spec")
+    conclusive: bool = Field(
+        description="infeasible: this verdict speaks for the original spec; feasible: proven "
+        "for this piece (a witness, the exact method, the grid beyond its tolerance), not "
+        "only a necessary condition"
+    )
     necessary_only: bool = Field(
         default=False, description="feasible shows a necessary condition only"
     )

@@ -41,6 +41,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from stl_preflight.errors import BudgetError
 from stl_preflight.reach.dynamics import ReachDynamics, cfl_time_step_s
 from stl_preflight.reach.grids import GridSpec
 from stl_preflight.reach.surfaces import BIG
@@ -94,6 +95,27 @@ def enable_compilation_cache(path: Path) -> None:
 
 
 @dataclass(frozen=True)
+class WallClock:
+    """The wall-clock budget of one call's reachability solves (``Settings.reach_time_limit_s``)."""
+
+    limit_s: float
+    started: float = field(default_factory=time.monotonic)
+
+    def check(self, what: str) -> None:
+        spent = time.monotonic() - self.started
+        if spent > self.limit_s:
+            raise BudgetError(
+                f"the reachability solves of this check ran {spent:.1f} s (stopped in {what or 'a solve'}); "
+                f"that is over the budget Settings.reach_time_limit_s={self.limit_s:g}",
+                fix=(
+                    "raise Settings.reach_time_limit_s, coarsen the grid (Settings.reach_spacing_m, "
+                    "reach_spacing_4d_m, reach_velocity_points), or check fewer or shorter pieces"
+                ),
+                code="time_budget",
+            )
+
+
+@dataclass(frozen=True)
 class Stretch:
     """Solver times ``[t_lo, t_hi]`` (seconds) with fixed target and constraint (None = none)."""
 
@@ -138,13 +160,15 @@ def solve(
     on_boundary: Callable[[Stretch, np.ndarray], None] | None = None,
     progress: ProgressFn | None = None,
     label: str = "",
+    budget: WallClock | None = None,
 ) -> tuple[np.ndarray, SolveStats]:
     """Solve ``problem`` backward through its stretches; the value at the last ``t_lo``.
 
     ``on_boundary(stretch, V)`` is called with the value at each stretch's ``t_lo``.
     ``early_stop=False`` integrates every second (the naive baseline does this).
     ``progress(done, total, message)`` (solver seconds) is called with ``done = 0`` at the
-    start, after every chunk, and with ``done = total`` at the end.
+    start, after every chunk, and with ``done = total`` at the end. ``budget`` is checked
+    before every chunk (a ``BudgetError`` once it is spent).
     """
     t0 = time.perf_counter()
     stats = SolveStats()
@@ -175,6 +199,8 @@ def solve(
             converged = False
         remaining = stretch.t_hi - stretch.t_lo
         while remaining > 1e-9 and not converged:
+            if budget is not None:
+                budget.check(label)
             step = min(chunk, remaining)
             values, change = _advance(
                 dynamics, accuracy, hgrid, jnp.float32(step), values, target, constraint

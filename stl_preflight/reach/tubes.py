@@ -68,7 +68,7 @@ from stl_preflight.mission.model import Mission
 from stl_preflight.reach.cache import ResultCache, array_digest, make_key
 from stl_preflight.reach.dynamics import ReachDynamics
 from stl_preflight.reach.grids import GridSpec
-from stl_preflight.reach.solver import Problem, ProgressFn, SolveStats, Stretch, solve
+from stl_preflight.reach.solver import Problem, ProgressFn, SolveStats, Stretch, WallClock, solve
 from stl_preflight.reach.surfaces import BIG, AvoidRegion, avoid_surface, outside_slabs, surface
 from stl_preflight.stl.ast import (
     Always,
@@ -173,6 +173,7 @@ class ReachContext:
     speed_shape: str = "norm"  # |(vx, vy)| <= speed_limit, or per axis (Vehicle.speed_limit)
     progress: ProgressFn | None = None
     position_names: tuple[str, ...] = ("x", "y")
+    budget: WallClock | None = None
     solves: list[SolveRecord] = field(default_factory=list)
     _mesh: dict[str, np.ndarray] | None = None
     _surfaces: dict[Any, np.ndarray] = field(default_factory=dict)
@@ -194,8 +195,8 @@ class ReachContext:
         return ReachContext(
             self.mission, self.grid, self.dynamics, self.method, self.obstacles, self.time_unit,
             self.accuracy, self.cache, self.early_stop, self.removed | frozenset(names),
-            self.speed_limit, self.speed_shape, self.progress, self.position_names, self.solves,
-            self._mesh, self._surfaces, self._digests, self._values,
+            self.speed_limit, self.speed_shape, self.progress, self.position_names, self.budget,
+            self.solves, self._mesh, self._surfaces, self._digests, self._values,
         )  # fmt: skip
 
     def extended(self, horizon_steps: int) -> ReachContext:
@@ -300,7 +301,7 @@ class ReachContext:
             return hit["value"]
         value, stats = solve(
             problem, self.grid, self.dynamics, accuracy=self.accuracy,
-            early_stop=self.early_stop, progress=self.progress, label=label,
+            early_stop=self.early_stop, progress=self.progress, label=label, budget=self.budget,
         )  # fmt: skip
         self.solves.append(SolveRecord(key, False, stats))
         self.cache.put(key, {"value": value})

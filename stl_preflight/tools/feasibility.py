@@ -32,7 +32,7 @@ from stl_preflight.mission.model import Mission, Start
 from stl_preflight.mission.resolve import parse_for_mission
 from stl_preflight.reach import exact
 from stl_preflight.reach.abstraction import Model, double_integrator_model, position_model
-from stl_preflight.reach.budget import check_horizon
+from stl_preflight.reach.budget import check_horizon, check_time
 from stl_preflight.reach.cache import ResultCache
 from stl_preflight.reach.check import Env, Outcome, check, decide, grid_check, pick_model
 from stl_preflight.reach.pictures import render_tube
@@ -52,7 +52,7 @@ from stl_preflight.reach.report import (
     Reason,
     SubformulaResult,
 )
-from stl_preflight.reach.solver import ProgressFn, enable_compilation_cache
+from stl_preflight.reach.solver import ProgressFn, WallClock, enable_compilation_cache
 from stl_preflight.reach.surfaces import AvoidRegion, rho
 from stl_preflight.reach.tubes import Obstacle, ReachContext, horizon_steps, nnf
 from stl_preflight.reach.verdicts import Tolerance
@@ -180,12 +180,17 @@ def _joint_check(
     # its conflict or tightness proves nothing. Plan the exact level-0 pieces instead.
     exact = decompose(spec, 0)
     again = joint_feasibility(spec, m, exact, settings=settings, store=store, time_limit_s=limit)
-    out["exact_recheck"] = again.model_dump()
+    # the level-0 IDs mean other formulas than this report's: quote the re-check by texts only
+    texts0 = {p.id: p.text for p in exact.subformulas}
+    recheck = again.model_dump()
+    recheck["conflict_texts"] = [texts0[i] for i in recheck.pop("conflict_ids", None) or ()]
+    recheck["message"] = _recheck_message(again.status, again.plan_id, recheck["conflict_texts"])
+    out["exact_recheck"] = recheck
     if again.status == "feasible":
         out.update(status="feasible", plan_id=again.plan_id, conflict_ids=[], conclusive=True)
         out["message"] = (
             f"the level-{dec.level} pieces are too strong together (conservative rewrites), but the "
-            f"original spec is feasible: {again.message}"
+            f"original spec is feasible: {recheck['message']}"
         )
     elif again.status == "infeasible":
         message = result.message
@@ -201,9 +206,18 @@ def _joint_check(
         out["message"] = f"{message} (proven on the exact level-0 decomposition)"
     else:
         out["message"] = (
-            f"{result.message}; the exact level-0 re-check was undecided too: {again.message}"
+            f"{result.message}; the exact level-0 re-check was undecided too: {recheck['message']}"
         )
     return out
+
+
+def _recheck_message(status: str, plan_id: str | None, conflict_texts: list[str]) -> str:
+    """The level-0 re-check in words that name formulas, never level-0 IDs."""
+    if status == "feasible":
+        return f"plan {plan_id} satisfies the original spec (planned on the exact level-0 pieces)"
+    if status == "infeasible":
+        return "the exact level-0 pieces cannot all hold together: " + "; ".join(conflict_texts)
+    return f"the exact level-0 joint check ended {status}, undecided"
 
 
 def _apply_joint(report: FeasibilityReport, joint: Mapping[str, Any]) -> None:
@@ -293,6 +307,7 @@ class _Run:
             cache,
         )
         self.progress = progress
+        self.budget = WallClock(settings.reach_time_limit_s)
         self._contexts: dict[str, ReachContext] = {}
         self.models: dict[str, Model] = {}
         veh = mission.vehicle
@@ -306,12 +321,14 @@ class _Run:
                 if which == "position"
                 else double_integrator_model(self.mission, self.settings)
             )
+            check_time(model.estimate, self.settings.reach_time_limit_s, model.method)
             self.models[which] = model
             npos = 3 if model.grid.names[:3] == ("x", "y", "z") else 2
             self._contexts[which] = ReachContext(
                 self.mission, model.grid, model.dynamics, model.method, _obstacles(self.mission, npos),
                 self.spec.time_unit, model.accuracy, self.cache, speed_limit=model.speed_limit,
                 speed_shape=self.mission.vehicle.speed_limit, progress=self.progress, position_names=model.grid.names[:npos],
+                budget=self.budget,
             )  # fmt: skip
         return self._contexts[which]
 
@@ -591,7 +608,12 @@ def _target_name(f: Formula) -> str:
 
 
 def _result(sub: Subformula, out: Outcome) -> SubformulaResult:
-    conclusive = out.verdict == "infeasible" and sub.exact
+    # infeasible: speaks for the spec when the piece came from exact rules (else the parent
+    # re-check decides); feasible: proven for the piece (a witness, the exact method, the
+    # grid beyond its tolerance), unless only a necessary condition was checked
+    conclusive = (out.verdict == "infeasible" and sub.exact) or (
+        out.verdict == "feasible" and not out.necessary_only
+    )
     reasons = list(out.reasons)
     if out.verdict == "feasible" and out.necessary_only:
         reasons.append(Reason(kind="necessary_only", message=_necessary_text(out.method)))

@@ -153,3 +153,13 @@ def test_window_cut_at_the_horizon(settings: Settings) -> None:
     assert report.verdict == "infeasible" and p.conclusive
     assert any(r.kind == "past_horizon" for r in p.reasons)
     assert piece("F[0,30] goal", open_field(horizon=4), settings)[1].verdict != "infeasible"
+
+
+def test_proven_feasible_pieces_are_conclusive_necessary_ones_are_not(settings: Settings) -> None:
+    _, witness = piece("G[0,20] (x <= 5)", open_field(), settings)
+    assert (witness.verdict, witness.method, witness.conclusive) == ("feasible", "witness", True)
+    _, reach = piece("F[0,8] goal", open_field(), settings)
+    assert (reach.verdict, reach.method, reach.conclusive) == ("feasible", "shortest-path", True)
+    di = open_field(model="double_integrator", accel=0.5)
+    _, abstract = piece("F[0,8] goal", di, settings)
+    assert abstract.verdict == "feasible" and abstract.necessary_only and not abstract.conclusive

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from stl_preflight.config import Settings
@@ -172,3 +173,27 @@ def test_result_cache_survives_a_restart(grid_settings: Settings, store: Store, 
     )
     assert not first.subformulas[0].cache_hit and again.subformulas[0].cache_hit
     assert again.subformulas[0].verdict == first.subformulas[0].verdict == "feasible"
+
+
+def test_reach_time_budget_refuses_an_over_budget_grid_with_the_estimate(
+    grid_settings: Settings, field
+) -> None:  # type: ignore[no-untyped-def]
+    tight = grid_settings.replace(reach_time_limit_s=1e-4)
+    with pytest.raises(BudgetError) as err:
+        check_feasibility({"stl_formula": "F[0,8] goal"}, field(), settings=tight, pictures="none")
+    text = str(err.value)
+    assert "reach_time_limit_s" in text and "est." in text
+    assert err.value.code == "time_budget"
+
+
+def test_reach_time_budget_stops_a_running_solve() -> None:
+    from stl_preflight.reach.dynamics import SingleIntegrator
+    from stl_preflight.reach.grids import position_grid
+    from stl_preflight.reach.solver import Problem, Stretch, WallClock, solve
+
+    grid = position_grid({"x": (0.0, 10.0), "y": (0.0, 10.0)}, ("x", "y"), 0.5)
+    values = np.zeros(grid.shape, dtype=np.float32)
+    with pytest.raises(BudgetError) as err:
+        solve(Problem(values, (Stretch(10.0, 0.0),)), grid, SingleIntegrator(2, 1.0),
+              budget=WallClock(0.0), label="the test solve")  # fmt: skip
+    assert "reach_time_limit_s=0" in str(err.value) and "the test solve" in str(err.value)

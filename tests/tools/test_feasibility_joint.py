@@ -9,6 +9,8 @@ level-0 decomposition).
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from stl_preflight.config import Settings
@@ -99,3 +101,13 @@ def test_conflict_from_a_conservative_split_is_rechecked_on_the_original(
     assert report.infeasible_ids == []
     assert report.witness_plan_id is not None
     assert _replay(store.get("plan", report.witness_plan_id), spec, mission) >= 0.0
+    # a level-1 report quotes only its own IDs: the level-0 re-check (whose s1, s2 mean other
+    # formulas) is reported by formula texts
+    recheck = report.joint["exact_recheck"]
+    assert "conflict_ids" not in recheck and not re.search(r"\bs\d+\b", recheck["message"])
+    own = {p.id for p in report.subformulas}
+    quoted = set(re.findall(r"\bs\d+\b", report.summary + str(report.joint["message"])))
+    assert quoted <= own
+    assert not re.search(
+        r"\bs\d+\b", str(report.joint["message"]).split("original spec is feasible")[1]
+    )
