@@ -18,8 +18,9 @@
   values on a grid), which alone would make ``k`` early by at most ``Δ / v_max``
   seconds; but the ball's value has a plateau at ``-Δ`` whose edge the first-order
   scheme's diffusion rounds, so the front lags and ``k`` comes out late (about a second
-  at Δ = 0.25 m). ``check_feasibility`` therefore only uses ``k`` as the start of a short
-  walk with the piece's own tube (``_Run.confirm_deadline``). For ``q U[a,b] p`` the
+  at Δ = 0.25 m). ``check_feasibility`` therefore only uses ``k`` to seed a bisection with
+  the piece's own tube (``_Run.bracket_deadline``), which reports proven bounds only; where
+  the exact shortest-path method applies, its deadline is used instead (``exact.earliest``). For ``q U[a,b] p`` the
   forward set is confined to ``S_q`` (``path``). For the box-bounded single integrator the forward problem is
   the backward one with the same dynamics (the control set is symmetric), so the same
   solver runs it with solver time ``τ = -t``. For a double integrator this is computed

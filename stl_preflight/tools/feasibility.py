@@ -23,6 +23,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, Literal
 
+import numpy as np
+
 from stl_preflight.config import Settings
 from stl_preflight.errors import MissionError
 from stl_preflight.mission.geometry import region_formula, set_size
@@ -272,6 +274,14 @@ def start_state(mission: Mission, start: Mapping[str, float] | None) -> dict[str
                 fix=f"give |{v}| <= {vmax:g}",
                 code="bad_start",
             )
+    speed = float(np.hypot(x0.get("vx", 0.0), x0.get("vy", 0.0)))
+    if mission.vehicle.speed_limit == "norm" and speed > vmax + 1e-9:
+        raise MissionError(
+            f"the start's horizontal speed sqrt(vx^2 + vy^2) = {speed:g} exceeds the vehicle's "
+            f"max_speed {vmax:g} (speed_limit: norm)",
+            fix=f"give a start velocity with sqrt(vx^2 + vy^2) <= {vmax:g}",
+            code="bad_start",
+        )
     return x0
 
 

@@ -163,3 +163,23 @@ def test_proven_feasible_pieces_are_conclusive_necessary_ones_are_not(settings: 
     di = open_field(model="double_integrator", accel=0.5)
     _, abstract = piece("F[0,8] goal", di, settings)
     assert abstract.verdict == "feasible" and abstract.necessary_only and not abstract.conclusive
+
+
+def test_norm_control_set_is_the_horizontal_disc() -> None:
+    from stl_preflight.reach.dynamics import HorizontalBall
+
+    # the optimal control along a direction: the disc's point (3, 4)/5, vz at its bound
+    u = np.asarray(HorizontalBall(np.float32(2.0), 3).extreme_point(np.array([3.0, 4.0, -1.0])))
+    assert u == pytest.approx([1.2, 1.6, -2.0])
+    u2 = np.asarray(HorizontalBall(np.float32(1.0), 2).extreme_point(np.array([1.0, 1.0])))
+    assert u2 == pytest.approx([math.sqrt(0.5), math.sqrt(0.5)], rel=1e-6)
+
+
+def test_start_faster_than_the_norm_bound_is_refused(settings: Settings) -> None:
+    from stl_preflight.errors import MissionError
+
+    di = open_field(model="double_integrator", accel=0.5)
+    with pytest.raises(MissionError) as err:
+        check_feasibility({"stl_formula": "F[0,8] goal"}, di, start={"vx": 0.8, "vy": 0.8},
+                          settings=settings, pictures="none")  # fmt: skip
+    assert "sqrt(vx^2 + vy^2)" in str(err.value) and err.value.fix is not None
