@@ -267,7 +267,8 @@ def naive(case: str, settings: Settings, budget_s: float) -> dict[str, Any]:
         ctx = NaiveContext(
             m, model.grid, model.dynamics, model.method, obstacles, sp.time_unit, model.accuracy,
             ResultCache(None, enabled=False), early_stop=False, speed_limit=model.speed_limit,
-            position_names=model.grid.names[:npos], deadline=deadline,
+            speed_shape=m.vehicle.speed_limit, position_names=model.grid.names[:npos],
+            deadline=deadline,
         )  # fmt: skip
         sim_total = horizon_steps(g, ctx) * ctx.dt
         if stopped:

@@ -2,7 +2,10 @@
 
 Pipeline: load the mission, parse the spec against it, lint, decompose (level 0/1/2),
 then per subformula a proof-carrying check (``reach.check``: state formula, witness,
-empty target, tube on a grid), reasons for infeasible pieces (``reach.reasons``), the
+empty target, the exact shortest-path method where it applies, tube on a grid; every
+window cut at the mission's horizon, the end of the flight), reasons for infeasible
+pieces (``reach.reasons``: blocking regions, proven deadline bounds, intervals that run
+past the horizon), the
 automatic re-check of the un-split parent of an infeasible piece that came from a
 conservative rule, pictures, and the overall verdict:
 
