@@ -32,7 +32,7 @@ the measurement behind ``reach/verdicts.py``'s tolerance.
     .venv/bin/python bench/verdicts.py [--cases N] [--seed S] [--grid] [--until]
     .venv/bin/python bench/verdicts.py --grid-errors [--spacing 0.1]
 
-writes bench/results/verdicts.json (``--grid-errors``: verdicts-grid-errors.json).
+writes bench/results/verdicts.json (``--grid-errors``: verdicts-grid-errors-SPACING.json).
 """
 
 from __future__ import annotations
@@ -317,7 +317,7 @@ def main() -> None:
     args = ap.parse_args()
     if args.grid_errors:
         out = grid_errors(args)
-        name = "verdicts-grid-errors.json"
+        name = f"verdicts-grid-errors-{args.spacing:g}.json"
     else:
         out = run(args)
         name = (

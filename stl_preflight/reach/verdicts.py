@@ -12,15 +12,16 @@ the normalised box/half-plane predicates of a map):
    viscosity makes the front *lag*, so ``V - V*`` is positive (pessimistic) and
    accumulates as the front moves: measured against exact answers (box targets at
    0°/22.5°/45°, distances 1.5-20 m, horizons up to the crossing time; the norm-ball
-   single integrator), the largest error sat at the decision boundary and followed
+   single integrator), the largest error sat at the decision boundary and stayed below
    ``0.3·√(Δ·(D + 1 m))`` with ``D = v·T`` the distance the vehicle can travel in the
    piece's horizon ``T``: 0.07-0.12 / 0.09-0.14 / 0.14-0.19 / 0.19-0.23 / 0.30-0.32 m at
    D = 1.5 / 3 / 6 / 10 / 20 m and Δ = 0.1 m; 0.15-0.22 / 0.22-0.30 / 0.33-0.38 /
-   0.45-0.49 / 0.64-0.67 m at Δ = 0.25 m (``/tmp``-free rerun: ``bench/verdicts.py
-   --grid-errors``). The per-axis box dynamics err more on diagonals (0.57 m at 10 m,
-   0.85 m at 20 m, Δ = 0.1: ``0.59·√(Δ·(D + 1))``). A distance-free tolerance (the
+   0.45-0.49 / 0.64-0.67 m at Δ = 0.25 m (rerun: ``bench/verdicts.py --grid-errors
+   [--spacing 0.25]``; results in ``bench/results/verdicts-grid-errors-*.json``). The
+   per-axis box dynamics err more on diagonals (issue 10's measurement: 0.57 m at 10 m,
+   0.85 m at 20 m, Δ = 0.1, i.e. ``0.59·√(Δ·(D + 1))``). A distance-free tolerance (the
    former ``1.1·√Δ``) was therefore exceeded on long diagonal reaches: a conclusive
-   "infeasible" that a plan disproved (issue 10).
+   "infeasible" that a plan disproved.
 2. Negative errors (optimistic) stayed below 0.04 m in every measurement: the lag does
    not make the start look reachable.
 
