@@ -251,7 +251,14 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
         "methods": methods,
         "seconds": round(time.perf_counter() - t_all, 2),
     }
-    return {"summary": summary, "rows": rows}
+    # the file keeps the cases that matter (near the boundary, undecided by the oracle, or
+    # wrong); the summary counts all of them
+    kept = [r for r in rows if r["wrong"] or r["oracle"] == "undecided" or r in near]
+    return {
+        "summary": summary,
+        "rows_kept": "near the boundary, oracle-undecided or wrong",
+        "rows": kept,
+    }
 
 
 def grid_errors(args: argparse.Namespace) -> dict[str, Any]:
