@@ -18,8 +18,9 @@
   values on a grid), which alone would make ``k`` early by at most ``Δ / v_max``
   seconds; but the ball's value has a plateau at ``-Δ`` whose edge the first-order
   scheme's diffusion rounds, so the front lags and ``k`` comes out late (about a second
-  at Δ = 0.25 m). ``check_feasibility`` therefore only uses ``k`` as the start of a short
-  walk with the piece's own tube (``_Run.confirm_deadline``). For ``q U[a,b] p`` the
+  at Δ = 0.25 m). ``check_feasibility`` therefore only uses ``k`` to seed a bisection with
+  the piece's own tube (``_Run.bracket_deadline``), which reports proven bounds only; where
+  the exact shortest-path method applies, its deadline is used instead (``exact.earliest``). For ``q U[a,b] p`` the
   forward set is confined to ``S_q`` (``path``). For the box-bounded single integrator the forward problem is
   the backward one with the same dynamics (the control set is symmetric), so the same
   solver runs it with solver time ``τ = -t``. For a double integrator this is computed
@@ -38,7 +39,19 @@ from stl_preflight.reach.report import Reason
 from stl_preflight.reach.solver import Problem, Stretch, solve
 from stl_preflight.reach.surfaces import rho, surface
 from stl_preflight.reach.tubes import ReachContext
-from stl_preflight.stl.ast import Eventually, Formula, Until, is_temporal_free, unref
+from stl_preflight.stl.ast import (
+    Always,
+    And,
+    Eventually,
+    Formula,
+    Not,
+    Or,
+    Ref,
+    Until,
+    is_temporal_free,
+    unref,
+)
+from stl_preflight.stl.printer import to_text
 
 
 def reach_target(f: Formula) -> tuple[Formula, tuple[int, int] | None, Eventually | Until] | None:
@@ -214,8 +227,49 @@ def earliest_step(
     try:
         solve(
             Problem(dist, tuple(stretches)), ctx.grid, ctx.dynamics, accuracy=ctx.accuracy,
-            on_boundary=on_boundary, progress=ctx.progress, label="deadline",
+            on_boundary=on_boundary, progress=ctx.progress, label="deadline", budget=ctx.budget,
         )  # fmt: skip
     except _Found:
         return found[0]
     return None
+
+
+def past_horizon(f: Formula, ctx: ReachContext) -> Reason | None:
+    """``past_horizon`` when some interval of ``f`` (evaluated at step 0) runs past the
+    mission's last step: the flight ends there, so what it asks for after that cannot be
+    met. A temporal node spans from the sum of the window starts above and at it to the
+    sum of the window ends."""
+    horizon = ctx.mission.horizon_steps
+    over: list[tuple[int, int, Formula]] = []
+
+    def walk_ends(g: Formula, first: int, last: int) -> None:
+        if isinstance(g, Ref):
+            walk_ends(g.body, first, last)
+        elif isinstance(g, Not):
+            walk_ends(g.arg, first, last)
+        elif isinstance(g, (And, Or)):
+            for arg in g.args:
+                walk_ends(arg, first, last)
+        elif isinstance(g, (Always, Eventually, Until)):
+            lo, hi = ctx.steps(g.interval)
+            start, end = first + max(0, lo), last + max(0, hi)
+            if end > horizon:
+                over.append((end, start, g))
+            for child in (g.arg,) if isinstance(g, (Always, Eventually)) else (g.left, g.right):
+                walk_ends(child, start, end)
+
+    walk_ends(f, 0, 0)
+    if not over:
+        return None
+    worst = max(end for end, _, _ in over)
+    parts = [
+        f"{to_text(g)} starts at step {start}, {start - horizon} steps after it"
+        if start > horizon
+        else f"{to_text(g)} reaches step {end}, {end - horizon} steps past it"
+        for end, start, g in over
+    ]
+    return Reason(
+        kind="past_horizon", horizon_step=horizon, steps_past_horizon=worst - horizon,
+        message=(f"the flight ends at step {horizon} (the mission's horizon_steps): "
+                 + "; ".join(parts) + "; within the flight it cannot be met"),
+    )  # fmt: skip

@@ -2,7 +2,10 @@
 
 Pipeline: load the mission, parse the spec against it, lint, decompose (level 0/1/2),
 then per subformula a proof-carrying check (``reach.check``: state formula, witness,
-empty target, tube on a grid), reasons for infeasible pieces (``reach.reasons``), the
+empty target, the exact shortest-path method where it applies, tube on a grid; every
+window cut at the mission's horizon, the end of the flight), reasons for infeasible
+pieces (``reach.reasons``: blocking regions, proven deadline bounds, intervals that run
+past the horizon), the
 automatic re-check of the un-split parent of an infeasible piece that came from a
 conservative rule, pictures, and the overall verdict:
 
@@ -23,6 +26,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any, Literal
 
+import numpy as np
+
 from stl_preflight.config import Settings
 from stl_preflight.errors import MissionError
 from stl_preflight.mission.geometry import region_formula, set_size
@@ -30,16 +35,18 @@ from stl_preflight.mission.lint import lint
 from stl_preflight.mission.loader import load_mission
 from stl_preflight.mission.model import Mission, Start
 from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.reach import exact
 from stl_preflight.reach.abstraction import Model, double_integrator_model, position_model
-from stl_preflight.reach.budget import check_horizon
+from stl_preflight.reach.budget import check_horizon, check_time
 from stl_preflight.reach.cache import ResultCache
-from stl_preflight.reach.check import Env, Outcome, check, grid_check, pick_model
+from stl_preflight.reach.check import Env, Outcome, check, decide, grid_check, pick_model
 from stl_preflight.reach.pictures import render_tube
 from stl_preflight.reach.progress import CheckProgress
 from stl_preflight.reach.reasons import (
     blocking,
     candidates,
     earliest_step,
+    past_horizon,
     reach_target,
     target_check,
 )
@@ -50,7 +57,7 @@ from stl_preflight.reach.report import (
     Reason,
     SubformulaResult,
 )
-from stl_preflight.reach.solver import ProgressFn, enable_compilation_cache
+from stl_preflight.reach.solver import ProgressFn, WallClock, enable_compilation_cache
 from stl_preflight.reach.surfaces import AvoidRegion, rho
 from stl_preflight.reach.tubes import Obstacle, ReachContext, Unsupported, horizon_steps, nnf
 from stl_preflight.reach.verdicts import Tolerance
@@ -178,12 +185,17 @@ def _joint_check(
     # its conflict or tightness proves nothing. Plan the exact level-0 pieces instead.
     exact = decompose(spec, 0)
     again = joint_feasibility(spec, m, exact, settings=settings, store=store, time_limit_s=limit)
-    out["exact_recheck"] = again.model_dump()
+    # the level-0 IDs mean other formulas than this report's: quote the re-check by texts only
+    texts0 = {p.id: p.text for p in exact.subformulas}
+    recheck = again.model_dump()
+    recheck["conflict_texts"] = [texts0[i] for i in recheck.pop("conflict_ids", None) or ()]
+    recheck["message"] = _recheck_message(again.status, again.plan_id, recheck["conflict_texts"])
+    out["exact_recheck"] = recheck
     if again.status == "feasible":
         out.update(status="feasible", plan_id=again.plan_id, conflict_ids=[], conclusive=True)
         out["message"] = (
             f"the level-{dec.level} pieces are too strong together (conservative rewrites), but the "
-            f"original spec is feasible: {again.message}"
+            f"original spec is feasible: {recheck['message']}"
         )
     elif again.status == "infeasible":
         message = result.message
@@ -199,9 +211,18 @@ def _joint_check(
         out["message"] = f"{message} (proven on the exact level-0 decomposition)"
     else:
         out["message"] = (
-            f"{result.message}; the exact level-0 re-check was undecided too: {again.message}"
+            f"{result.message}; the exact level-0 re-check was undecided too: {recheck['message']}"
         )
     return out
+
+
+def _recheck_message(status: str, plan_id: str | None, conflict_texts: list[str]) -> str:
+    """The level-0 re-check in words that name formulas, never level-0 IDs."""
+    if status == "feasible":
+        return f"plan {plan_id} satisfies the original spec (planned on the exact level-0 pieces)"
+    if status == "infeasible":
+        return "the exact level-0 pieces cannot all hold together: " + "; ".join(conflict_texts)
+    return f"the exact level-0 joint check ended {status}, undecided"
 
 
 def _apply_joint(report: FeasibilityReport, joint: Mapping[str, Any]) -> None:
@@ -256,6 +277,14 @@ def start_state(mission: Mission, start: Mapping[str, float] | None) -> dict[str
                 fix=f"give |{v}| <= {vmax:g}",
                 code="bad_start",
             )
+    speed = float(np.hypot(x0.get("vx", 0.0), x0.get("vy", 0.0)))
+    if mission.vehicle.speed_limit == "norm" and speed > vmax + 1e-9:
+        raise MissionError(
+            f"the start's horizontal speed sqrt(vx^2 + vy^2) = {speed:g} exceeds the vehicle's "
+            f"max_speed {vmax:g} (speed_limit: norm)",
+            fix=f"give a start velocity with sqrt(vx^2 + vy^2) <= {vmax:g}",
+            code="bad_start",
+        )
     return x0
 
 
@@ -291,11 +320,12 @@ class _Run:
             cache,
         )
         self.progress = progress
+        self.budget = WallClock(settings.reach_time_limit_s)
         self._contexts: dict[str, ReachContext] = {}
         self.models: dict[str, Model] = {}
         veh = mission.vehicle
         can_rest = not veh.is_double or all(abs(x0.get(v, 0.0)) < 1e-12 for v in ("vx", "vy", "vz"))
-        self.env = Env(x0, can_rest, self.context, settings.reach_confirm_4d)
+        self.env = Env(x0, can_rest, self.context, settings.reach_confirm_4d, settings.reach_exact)
 
     def context(self, which: str) -> ReachContext:
         if which not in self._contexts:
@@ -304,12 +334,14 @@ class _Run:
                 if which == "position"
                 else double_integrator_model(self.mission, self.settings)
             )
+            check_time(model.estimate, self.settings.reach_time_limit_s, model.method)
             self.models[which] = model
             npos = 3 if model.grid.names[:3] == ("x", "y", "z") else 2
             self._contexts[which] = ReachContext(
                 self.mission, model.grid, model.dynamics, model.method, _obstacles(self.mission, npos),
                 self.spec.time_unit, model.accuracy, self.cache, speed_limit=model.speed_limit,
-                progress=self.progress, position_names=model.grid.names[:npos],
+                speed_shape=self.mission.vehicle.speed_limit, progress=self.progress, position_names=model.grid.names[:npos],
+                budget=self.budget,
             )  # fmt: skip
         return self._contexts[which]
 
@@ -329,6 +361,10 @@ class _Run:
                     seconds=time.perf_counter() - t0,
                 )
         out = check(f, self.env)
+        if out.verdict == "infeasible":
+            late = past_horizon(f, self.context("position"))
+            if late is not None:
+                out.reasons.append(late)
         if out.verdict == "infeasible" and out.ctx is not None and target is not None:
             out.reasons += self.reach_reasons(f, target[0], target[2], out)
         out.seconds = time.perf_counter() - t0
@@ -340,11 +376,11 @@ class _Run:
         g = nnf(f)
         hi_s = horizon_steps(g, pos) * pos.dt
         a, b = pos.steps(node.interval)
+        b = min(b, self.mission.horizon_steps)  # the flight ends there
         tol = out.tol
 
         def feasible_without(ctx: ReachContext) -> bool:
-            sub = grid_check(g, self.env, ctx)
-            return sub.verdict == "feasible"
+            return decide(g, self.env, ctx).verdict == "feasible"
 
         if isinstance(node, Until) and _deadline_shape(node) and float(rho(node.left, self.x0)) < 0:
             return [Reason(
@@ -371,68 +407,102 @@ class _Run:
     def deadline_reasons(
         self, node: Eventually | Until, p: Formula, a: int, b: int, tol: Tolerance | None
     ) -> list[Reason]:
-        """The earliest deadline for ``F[a,b] p`` / ``left U[a,b] p`` (``reasons.earliest_step``)."""
-        pos = self.context("position")
+        """The earliest deadline for ``F[a,b] p`` / ``left U[a,b] p``, as proven bounds.
+
+        ``earliest_step`` is a step before which no deadline works (every smaller one is
+        proven infeasible); ``feasible_by_step`` a deadline shown feasible. From the exact
+        shortest-path method where it applies (``reach.exact.earliest``), else from the
+        grid: the forward-set estimate (``reasons.earliest_step``) and a bisection with the
+        piece's own tube between the window end (proven infeasible) and that estimate.
+        """
         path = node.left if isinstance(node, Until) else None
         keeping = "" if path is None else f" while keeping {_name(path)}"
         limit = min(
             self.settings.max_horizon_steps, max(2 * self.mission.horizon_steps, 2 * b, b + 10)
         )
-        lo = tol.lo if tol is not None else 0.05
-        k = earliest_step(pos, self.x0, p, a, limit, lo, path=path)
-        bound = self.mission.vehicle.is_double
-        if k is not None and k > b:
-            k, confirmed = self.confirm_deadline(node, a, b, k, limit)
-            bound = bound or not confirmed
-        if k is None:
+        pos = self.context("position").extended(limit)  # deadlines past the horizon too
+        double = self.mission.vehicle.is_double
+        ex = exact.earliest(node, pos, self.x0, limit) if self.settings.reach_exact else None
+        lo: int | None
+        k_ok: int | None = None
+        if ex is not None:
+            lo, proven = ex
+            k_ok = lo if proven and not double else None
+        if ex is None or (lo is not None and k_ok is None and not double):
+            # the exact bound is only a lower bound (obstacles active part of the time): the
+            # grid may prove a later one; both are true bounds, so the larger one holds
+            tol_lo = tol.lo if tol is not None else 0.05
+            est = earliest_step(pos, self.x0, p, a, limit, tol_lo, path=path)
+            g_lo, k_ok = (
+                (None, None) if est is None else self.bracket_deadline(pos, node, a, b, est, limit)
+            )
+            lo = g_lo if ex is None else max(x for x in (lo, g_lo) if x is not None)
+        if lo is None:
             return [Reason(
                 kind="deadline", never_within_steps=limit,
                 message=f"the target cannot be reached{keeping} at any step up to {limit}",
             )]  # fmt: skip
-        if k > b:
-            return [Reason(
-                kind="deadline", earliest_step=k, lower_bound=bound,
-                message=(f"the earliest feasible deadline{keeping} is {'at least ' if bound else ''}"
-                         f"step {k} (the window ends at step {b})"),
-            )]  # fmt: skip
-        return []
+        if lo <= b:
+            return []
+        exact_k = k_ok == lo
+        shown = "" if k_ok is None or exact_k else f"; step {k_ok} is shown feasible"
+        horizon = self.mission.horizon_steps
+        past = f"; the flight ends at step {horizon}" if lo > horizon else ""
+        return [Reason(
+            kind="deadline", earliest_step=lo, feasible_by_step=k_ok, lower_bound=not exact_k,
+            message=(f"no deadline before step {lo} can work{keeping} (the window ends at step {b}"
+                     f"{past}){shown}"),
+        )]  # fmt: skip
 
-    def confirm_deadline(
-        self, node: Eventually | Until, a: int, b: int, k_est: int, limit: int, tries: int = 4
-    ) -> tuple[int, bool]:
-        """The smallest deadline near ``k_est`` at which the tube itself proves the piece
-        feasible, and whether one was found (else ``k_est``, then only a lower bound).
+    def bracket_deadline(
+        self, pos: ReachContext, node: Eventually | Until, a: int, b: int, k_est: int, limit: int,
+        tries: int = 6,
+    ) -> tuple[int, int | None]:  # fmt: skip
+        """``(lo, ok)``: every deadline below ``lo`` is proven infeasible by the tube, and
+        ``ok`` (if found) is proven feasible.
 
-        The forward set of ``earliest_step`` grows from a one-cell ball whose value has a
-        plateau at ``-Δ``; the first-order scheme's diffusion rounds the plateau's edge
-        and makes the front lag (late by about a second on a 0.25 m grid). Feasibility of
-        ``F[a,k]`` / ``U[a,k]`` is monotone in ``k``, so a short walk from the estimate with
-        the verdict's own tube (each try one solve, cached) gives the deadline the check
-        will accept: the one to suggest.
+        ``F[a,k]`` / ``U[a,k]`` is monotone in ``k`` and proven infeasible at ``k = b``; the
+        forward-set estimate ``k_est`` only seeds the search (its front lags on the grid).
+        A bisection over ``(b, ok]`` with the piece's own tube (each try one solve, cached)
+        moves ``lo`` up to one past the largest deadline the tube proves infeasible.
         """
-        pos = self.context("position")
         scale = 1.0 if pos.time_unit == "step" else pos.dt
 
-        def ok(k: int) -> bool:
+        def verdict(k: int) -> str:
             iv = Interval(a * scale, k * scale)
             f = (
                 Eventually(iv, node.arg)
                 if isinstance(node, Eventually)
                 else Until(iv, node.left, node.right)
             )
-            return grid_check(nnf(f), self.env, pos).verdict == "feasible"
+            return decide(nnf(f), self.env, pos).verdict
 
-        k = k_est
-        if ok(k):
-            for _ in range(tries):
-                if k - 1 <= b or not ok(k - 1):
-                    break
-                k -= 1
-            return k, True
-        for k in range(k_est + 1, min(limit, k_est + tries) + 1):
-            if ok(k):
-                return k, True
-        return k_est, False
+        inf_k = b  # proven infeasible
+        ok: int | None = None
+        k = max(k_est, b + 1)
+        for _ in range(tries):  # find a feasible deadline at or above the estimate
+            if k > limit:
+                break
+            v = verdict(k)
+            if v == "feasible":
+                ok = k
+                break
+            if v == "infeasible":
+                inf_k = k
+            k = k + max(1, (k - b) // 2)
+        hi = ok if ok is not None else min(k, limit + 1)
+        for _ in range(tries):  # bisect (inf_k, hi): the first deadline not proven infeasible
+            if hi - inf_k <= 1:
+                break
+            mid = (inf_k + hi) // 2
+            v = verdict(mid)
+            if v == "infeasible":
+                inf_k = mid
+            else:
+                hi = mid
+                if v == "feasible":
+                    ok = mid
+        return inf_k + 1, ok
 
     # ------------------------------------------------------------------ parents
     def parent_check(self, sub: Subformula, r: SubformulaResult) -> ParentCheck:
@@ -551,7 +621,12 @@ def _target_name(f: Formula) -> str:
 
 
 def _result(sub: Subformula, out: Outcome) -> SubformulaResult:
-    conclusive = out.verdict == "infeasible" and sub.exact
+    # infeasible: speaks for the spec when the piece came from exact rules (else the parent
+    # re-check decides); feasible: proven for the piece (a witness, the exact method, the
+    # grid beyond its tolerance), unless only a necessary condition was checked
+    conclusive = (out.verdict == "infeasible" and sub.exact) or (
+        out.verdict == "feasible" and not out.necessary_only
+    )
     reasons = list(out.reasons)
     if out.verdict == "feasible" and out.necessary_only:
         reasons.append(Reason(kind="necessary_only", message=_necessary_text(out.method)))
@@ -595,6 +670,8 @@ def _sentence(sub: Subformula, out: Outcome) -> str:
             f" (it lies in {', '.join(where)})." if where else "."
         )
     parts = []
+    if "past_horizon" in kinds:
+        parts.append(kinds["past_horizon"].message)
     if "blocked_by" in kinds:
         parts.append(f"{' and '.join(kinds['blocked_by'].regions)} block every way to {tname}")
     if "deadline" in kinds:
@@ -602,10 +679,9 @@ def _sentence(sub: Subformula, out: Outcome) -> str:
         top = unref(sub.formula)
         keep = f" while keeping {_name(top.left)}" if isinstance(top, Until) else ""
         if d.earliest_step is not None:
-            parts.append(
-                f"{tname} cannot be reached{keep} before step {d.earliest_step}"
-                + (" (a lower bound from the 2-D abstraction)" if d.lower_bound else "")
-            )
+            parts.append(f"{tname} cannot be reached{keep} before step {d.earliest_step}")
+        elif d.never_within_steps is None:
+            parts.append(d.message)
         elif "blocked_by" not in kinds:
             parts.append(f"{tname} cannot be reached{keep} within {d.never_within_steps} steps")
     if not parts:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from stl_preflight.config import Settings
@@ -65,10 +66,12 @@ def test_corridor_feasible_example_is_pieces_feasible(settings: Settings) -> Non
     )
     assert report.verdict == "pieces_feasible"
     assert report.infeasible_ids == []
-    # double integrator: the grid pieces were decided on the 2-D abstraction (necessary only)
+    # double integrator: the other pieces were decided on the 2-D abstraction (necessary
+    # only), by the exact shortest path or the grid
     grid_pieces = [p for p in report.subformulas if p.method != "witness"]
     assert grid_pieces and all(
-        p.method == "2d-abstraction" and p.necessary_only for p in grid_pieces
+        p.method in ("2d-abstraction", "shortest-path-abstraction") and p.necessary_only
+        for p in grid_pieces
     )
 
 
@@ -89,8 +92,9 @@ def test_conservative_split_triggers_parent_recheck(settings: Settings, field) -
 
 
 def test_result_cache_recomputes_only_the_edited_piece(
-    settings: Settings, store: Store, field
+    grid_settings: Settings, store: Store, field
 ) -> None:  # type: ignore[no-untyped-def]
+    settings = grid_settings  # the cache holds grid solves
     mission = field()
     first = check_feasibility(
         {"stl_formula": "F[0,8] goal & F[0,9] (x <= 1)"},
@@ -157,9 +161,10 @@ def test_pictures_on_request(settings: Settings, field) -> None:  # type: ignore
     assert len(report.pictures) == 1 and Path(report.pictures[0]).stat().st_size > 1000
 
 
-def test_result_cache_survives_a_restart(settings: Settings, store: Store, field) -> None:  # type: ignore[no-untyped-def]
+def test_result_cache_survives_a_restart(grid_settings: Settings, store: Store, field) -> None:  # type: ignore[no-untyped-def]
     from stl_preflight.reach.cache import clear_memory
 
+    settings = grid_settings  # the cache holds grid solves
     spec = {"stl_formula": "F[0,8] goal"}
     first = check_feasibility(spec, field(), settings=settings, store=store, pictures="none")
     clear_memory()  # what a new process has: only the Store (queued writes land first)
@@ -168,3 +173,27 @@ def test_result_cache_survives_a_restart(settings: Settings, store: Store, field
     )
     assert not first.subformulas[0].cache_hit and again.subformulas[0].cache_hit
     assert again.subformulas[0].verdict == first.subformulas[0].verdict == "feasible"
+
+
+def test_reach_time_budget_refuses_an_over_budget_grid_with_the_estimate(
+    grid_settings: Settings, field
+) -> None:  # type: ignore[no-untyped-def]
+    tight = grid_settings.replace(reach_time_limit_s=1e-4)
+    with pytest.raises(BudgetError) as err:
+        check_feasibility({"stl_formula": "F[0,8] goal"}, field(), settings=tight, pictures="none")
+    text = str(err.value)
+    assert "reach_time_limit_s" in text and "est." in text
+    assert err.value.code == "time_budget"
+
+
+def test_reach_time_budget_stops_a_running_solve() -> None:
+    from stl_preflight.reach.dynamics import SingleIntegrator
+    from stl_preflight.reach.grids import position_grid
+    from stl_preflight.reach.solver import Problem, Stretch, WallClock, solve
+
+    grid = position_grid({"x": (0.0, 10.0), "y": (0.0, 10.0)}, ("x", "y"), 0.5)
+    values = np.zeros(grid.shape, dtype=np.float32)
+    with pytest.raises(BudgetError) as err:
+        solve(Problem(values, (Stretch(10.0, 0.0),)), grid, SingleIntegrator(2, 1.0),
+              budget=WallClock(0.0), label="the test solve")  # fmt: skip
+    assert "reach_time_limit_s=0" in str(err.value) and "the test solve" in str(err.value)
