@@ -5,24 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from reach_helpers import open_field
 
 from stl_preflight.config import Settings
-from stl_preflight.mission.model import Mission, Region, Start, Vehicle, Workspace
-
-
-def open_field(*, regions: tuple[Region, ...] = (), start: tuple[float, float] = (2.0, 5.0), horizon: int = 20,
-               model: str = "single_integrator", accel: float | None = None,
-               limit: str = "norm") -> Mission:  # fmt: skip
-    """A 10 x 10 m field, 1 s per step, speed 1 m/s (``limit``: the speed bound's shape)."""
-    return Mission(
-        name="field",
-        workspace=Workspace(x=(0, 10), y=(0, 10)),
-        time_step_s=1.0,
-        horizon_steps=horizon,
-        vehicle=Vehicle(model=model, max_speed=1.0, max_accel=accel, speed_limit=limit),  # type: ignore[arg-type]
-        start=Start(x=start[0], y=start[1]),
-        regions=(Region(name="goal", box=(6, 7, 4, 6), role="goal"), *regions),
-    )
 
 
 @pytest.fixture

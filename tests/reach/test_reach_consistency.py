@@ -13,7 +13,7 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
-from conftest import open_field
+from reach_helpers import open_field
 
 from stl_preflight.config import Settings
 from stl_preflight.mission.model import Mission, Region, Start, Vehicle, Workspace

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import open_field
+from reach_helpers import open_field
 
 from stl_preflight.config import Settings
 from stl_preflight.mission.model import Mission, Region, Start, Vehicle, Workspace

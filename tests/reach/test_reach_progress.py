@@ -5,7 +5,7 @@ from __future__ import annotations
 import itertools
 
 import pytest
-from conftest import open_field
+from reach_helpers import open_field
 
 from stl_preflight.config import Settings
 from stl_preflight.reach import progress as reach_progress

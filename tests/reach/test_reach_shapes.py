@@ -8,7 +8,7 @@ away in the L-infinity metric of the box-bounded single integrator, so
 from __future__ import annotations
 
 import pytest
-from conftest import open_field
+from reach_helpers import open_field
 
 from stl_preflight.config import Settings
 from stl_preflight.mission.model import Region

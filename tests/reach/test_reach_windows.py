@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from conftest import open_field
+from reach_helpers import open_field
 
 from stl_preflight.config import Settings
 from stl_preflight.mission.model import Region
