@@ -115,7 +115,7 @@ def _stlpy_model(m: Mission, spec: dict[str, Any], level: int | None) -> tuple[A
     formula = parsed.formula
     if level is not None:
         formula = And(tuple(s.formula for s in decompose(parsed, level).subformulas))
-    steps = planning_steps([parsed.formula], m, parsed.time_unit)
+    steps = planning_steps(m)
     prob = build_problem(
         [("s", parsed.formula)], m, objective="max_robustness", margin=MARGIN, steps=steps
     )

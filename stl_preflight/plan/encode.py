@@ -14,11 +14,15 @@ batch of times ``ts`` under a batch of literals ``lits`` (``-1``: required outri
   a *required* ``or`` of at most four state sets, one of them a box or polygon (``r1 |
   r2``: "stay in one of the corridors"), is encoded by its convex hull instead
   (:mod:`.hull`: the same binaries, a tighter relaxation);
-* ``G[a,b]``: the child at every window step under the same literal (no binary);
+* ``G[a,b]``: the child at every window step under the same literal (no binary; a state
+  body arrives as "held on each planning segment" of the window, :mod:`.path`);
 * ``F[a,b]``: a binary per window step, ``Σ_t' z_t' >= lit``;
 * ``l U[a,b] r``: a binary ``s_t'`` per candidate ``t'`` with ``s_t' <= L(r, t')`` and
   ``s_t' <= g_t'``, where the continuous chain ``g_t' <= g_{t'-1}``, ``g_t' <= L(l, t')``
-  says "``l`` held at every step of ``[t, t']``"; ``Σ s_t' >= lit``;
+  says "``l`` held at every step of ``[t, t']``" — and, for the state part of ``l``,
+  ``g_t' <= L(span, t' − 1)`` with ``span`` = "held on the path of the mission step
+  before ``t'``" (:meth:`.nnf.NNFBuilder.held`), so it holds on the continuous
+  ``[t, t']``; ``Σ s_t' >= lit``;
 * ``R`` (the dual of ``U``, from ``¬U``): for every ``t'``, ``L(r, t') + h_t' >= lit``
   with the prefix-or ``h_t' <= h_{t'-1} + L(l, t')``.
 
@@ -26,7 +30,8 @@ batch of times ``ts`` under a batch of literals ``lits`` (``-1``: required outri
 (subformula, time), shared by every parent: ``G[0,T] F[0,5] p`` needs ``T + 6`` binaries,
 not ``6(T + 1)``). A literal only has to be binary when a disjunction counts it; the
 others are continuous in [0, 1] (they are forced to 1 exactly when a parent needs them).
-Required nodes are encoded once per time (re-requests are skipped).
+Required nodes are encoded once per time (re-requests are skipped). Window offsets past
+the last planning step are never materialised (the flight ends there).
 """
 
 from __future__ import annotations
@@ -175,7 +180,8 @@ class Encoder:
             cols = np.stack([self.literal(c, ts, binary=True) for c in node.args], axis=1)
             self._at_least(cols, np.ones(cols.shape, dtype=bool), lits)
             return
-        offs = np.arange(node.lo, node.hi + 1, node.step, dtype=np.int64)
+        last = min(node.hi, self.horizon - int(ts.min()))  # later offsets are never valid
+        offs = np.arange(node.lo, last + 1, node.step, dtype=np.int64)
         times = ts[:, None] + offs[None, :]
         valid = times <= self.horizon
         if kind == "G":
@@ -230,50 +236,55 @@ class Encoder:
 
     def _chain(self, node: Node, ts: IntArray) -> tuple[IntArray, NDArray[np.bool_], IntArray]:
         """Mission-step offsets ``j·step`` (j = 0..hi/step) at each start: times and mask."""
-        j_count = node.hi // node.step + 1
+        j_count = min(node.hi, self.horizon - int(ts.min())) // node.step + 1
         offs = np.arange(j_count, dtype=np.int64) * node.step
         times = ts[:, None] + offs[None, :]
         return times, times <= self.horizon, offs
 
     def _until(self, node: Node, ts: IntArray, lits: IntArray) -> None:
-        left, right = node.args
+        left, right = node.args[:2]
+        span = node.args[2] if len(node.args) > 2 else None  # left over one mission step
         times, valid, offs = self._chain(node, ts)
         safe = np.where(valid, times, 0)
-        # g[i, j]: left held at every mission step of [t_i, t_i + j·step]
+        # g[i, j]: left held on [t_i, t_i + j·step] (continuously for its state part)
         g = np.full(times.shape, -1, dtype=np.int64)
         g[valid] = self.builder.add_cols(int(valid.sum()), 0.0, 1.0)
-        self.literal(left, times[valid], binary=False)
+        # g <= L(left, t) at the samples (at the first one only when left is a state
+        # formula: its span literals cover every later sample)
+        at = valid.copy()
+        if span is not None and left.state:
+            at[:, 1:] = False
+        self.literal(left, times[at], binary=False)
         l_lit = self._lit[left.uid][safe]
-        vi, vj = np.nonzero(valid)
-        k = vi.size
-        # g <= L(left, t)
-        row = np.concatenate([np.arange(k), np.arange(k)])
-        col = np.concatenate([g[vi, vj], l_lit[vi, vj]])
-        val = np.concatenate([np.ones(k), -np.ones(k)])
-        self._rows(row, col, val, k, -INF, 0.0)
+        self._le(g[at], l_lit[at])
+        if span is not None:  # g[i, j] <= L(span, t_i + (j − 1)·step), j >= 1
+            seg = valid[:, 1:]
+            prev = times[:, :-1][seg]
+            self.literal(span, prev, binary=False)
+            self._le(g[:, 1:][seg], self._lit[span.uid][prev])
         # g[i, j] <= g[i, j-1]
         chain = valid[:, 1:]
-        ci, cj = np.nonzero(chain)
-        kc = ci.size
-        row = np.concatenate([np.arange(kc), np.arange(kc)])
-        col = np.concatenate([g[ci, cj + 1], g[ci, cj]])
-        val = np.concatenate([np.ones(kc), -np.ones(kc)])
-        self._rows(row, col, val, kc, -INF, 0.0)
+        self._le(g[:, 1:][chain], g[:, :-1][chain])
         # selectors for t' in the window
         window = valid & (offs[None, :] >= node.lo)
         s = np.full(times.shape, -1, dtype=np.int64)
         s[window] = self.builder.add_cols(int(window.sum()), 0.0, 1.0, binary=True)
         self.literal(right, times[window], binary=False)
         r_lit = self._lit[right.uid][safe]
-        wi, wj = np.nonzero(window)
-        kw = wi.size
-        for other in (r_lit[wi, wj], g[wi, wj]):  # s <= L(right, t'), s <= g(t')
-            row = np.concatenate([np.arange(kw), np.arange(kw)])
-            col = np.concatenate([s[wi, wj], other])
-            val = np.concatenate([np.ones(kw), -np.ones(kw)])
-            self._rows(row, col, val, kw, -INF, 0.0)
+        self._le(s[window], r_lit[window])  # s <= L(right, t')
+        self._le(s[window], g[window])  # s <= g(t')
         self._at_least(np.where(window, s, 0), window, lits)
         self.witnesses.append((s[window], times[window]))
+
+    def _le(self, a: IntArray, b: IntArray) -> None:
+        """Rows ``a_i − b_i <= 0``."""
+        k = a.size
+        if k == 0:
+            return
+        row = np.concatenate([np.arange(k), np.arange(k)])
+        col = np.concatenate([a, b])
+        val = np.concatenate([np.ones(k), -np.ones(k)])
+        self._rows(row, col, val, k, -INF, 0.0)
 
     def _release(self, node: Node, ts: IntArray, lits: IntArray) -> None:
         left, right = node.args  # already negated: r(t') or left somewhere in [t, t']

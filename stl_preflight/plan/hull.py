@@ -41,7 +41,7 @@ from stl_preflight.plan.nnf import Node
 IntArray = NDArray[np.int64]
 Array = NDArray[np.float64]
 
-MAX_OFFSETS = 1  # steps a child may span (1: a state set at t)
+MAX_OFFSETS = 2  # steps a child may span (2: a state set held on the segment t → t+1)
 MAX_CHILDREN = 4  # children of a disjunction encoded by its hull
 
 Term = tuple[int, Node]  # (step offset, lin node)
@@ -72,8 +72,9 @@ def hull_children(node: Node) -> list[list[Term]] | None:
     """Terms of every child of the ``or`` ``node`` if the hull encoding applies, else ``None``.
 
     It applies when every child is flat, spans at most :data:`MAX_OFFSETS` steps, and at
-    least one child is a conjunction of two or more predicates (for a disjunction of
-    single half-planes the tight big-M is already close to the hull).
+    least one child is a conjunction of two or more predicates at one step (for a
+    disjunction of single half-planes, also when each is held on a segment, the tight
+    big-M is already close to the hull).
     """
     if len(node.args) > MAX_CHILDREN:
         return None
@@ -85,8 +86,8 @@ def hull_children(node: Node) -> list[list[Term]] | None:
         if len({o for o, _ in terms}) > MAX_OFFSETS:
             return None
         out.append(terms)
-    if all(len(t) < 2 for t in out):
-        return None
+    if all(sum(1 for o, _ in t if o == 0) < 2 for t in out):
+        return None  # single half-planes (held on a segment or not): big-M is as good
     return out
 
 

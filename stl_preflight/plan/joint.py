@@ -86,7 +86,7 @@ def joint_feasibility(
     tu = parsed.time_unit
     pieces = [(s.id, s.formula) for s in decomposition.subformulas]
     ids = [p[0] for p in pieces]
-    steps = planning_steps([decomposition.original, *(f for _, f in pieces)], m, tu)
+    steps = planning_steps(m)
     margin = float(settings.min_robustness_margin)
     notes: list[str] = []
     solves = 0

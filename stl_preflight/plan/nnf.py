@@ -14,6 +14,15 @@ subformulas share one ``uid`` and the encoder shares their binaries. Node kinds:
   (from ``¬U``: at every ``t'`` of the window, ``right(t')`` or ``left`` at some step of
   ``[t, t']``; the children of ``R`` are already negated).
 
+Time windows are intersected with the flight ``[0, horizon_steps]`` (an empty ``F``/``U``
+is ``false``, an empty ``G``/``R`` ``true``). The state part of a ``G`` body and of a
+``U``'s left side must hold on the continuous path: :meth:`NNFBuilder.held` rewrites it
+as "held on a planning segment" through the segment's Bernstein control points (the
+proof is in :mod:`.path`), and ``G[a,b]`` then spans the segments ``a·s .. b·s − 1``.
+Temporal subformulas (and an ``or`` that mixes them with state formulas) are read at
+mission samples, as are ``F`` and the right side of ``U``. Negations (``F ¬φ`` from
+``¬G φ``, ``R`` from ``¬U``) are met at a sample, which implies them on the path.
+
 Negation is pushed to the predicates: ``¬(a·x <= b)`` is ``−a·x <= −b`` (robustness
 ``a·x − b``, exactly the negated robustness), ``¬(p == q)`` is ``p < q ∨ p > q``.
 Nonlinear predicates get an *inner* polyhedral approximation (see :mod:`.nonlinear`).
@@ -28,6 +37,7 @@ import numpy as np
 
 from stl_preflight.errors import SpecError
 from stl_preflight.plan.nonlinear import Approximation, approximate
+from stl_preflight.plan.path import Segment
 from stl_preflight.stl.ast import (
     Always,
     And,
@@ -58,6 +68,15 @@ class Node:
     coeffs: tuple[tuple[int, float], ...] = ()  # (state index, coefficient)
     b: float = 0.0
     robust: bool = True
+    state: bool = True  # no temporal operator below (derived at interning)
+
+
+_STATE_KINDS = frozenset({"lin", "and", "or", "true", "false"})
+
+
+def is_state(node: Node) -> bool:
+    """``node`` has no temporal operator (a condition on the state at one time)."""
+    return node.state
 
 
 @dataclass
@@ -75,11 +94,13 @@ class NNFBuilder:
     horizon_steps: int
     substeps: int = 1
     margin: float = 0.0
+    segment: Segment | None = None
     approximations: list[Approximation] = field(default_factory=list)
     has_equality: bool = False
     _table: dict[tuple[object, ...], Node] = field(default_factory=dict)
     _memo: dict[tuple[int, bool], Node] = field(default_factory=dict)
     _keep: list[Formula] = field(default_factory=list)  # keeps memoised ids alive
+    _held: dict[int, Node] = field(default_factory=dict)
 
     # ------------------------------------------------------------------ interning
     def _node(self, kind: str, **fields: object) -> Node:
@@ -96,6 +117,7 @@ class NNFBuilder:
         )
         hit = self._table.get(key)
         if hit is None:
+            fields["state"] = kind in _STATE_KINDS and all(a.state for a in args)  # type: ignore[attr-defined]
             hit = Node(kind=kind, uid=len(self._table), **fields)  # type: ignore[arg-type]
             self._table[key] = hit
         return hit
@@ -149,13 +171,22 @@ class NNFBuilder:
         return self._node("or", args=tuple(flat))
 
     def temporal(self, kind: str, lo: int, hi: int, *args: Node) -> Node:
+        """``kind[lo, hi]`` over mission steps, clipped to the flight ``[0, horizon_steps]``.
+
+        The window is intersected with ``[0, H]`` (no offset past the horizon can be met):
+        an empty ``G``/``R`` holds, an empty ``F``/``U`` fails. The state part of a ``G``
+        body and of a ``U``'s left side must hold on the continuous path (:meth:`held`).
+        """
         s = self.substeps
+        hi = min(hi, self.horizon_steps)
         if lo > hi:  # empty window: G → true, F/U → false, R → true
             return self.true() if kind in ("G", "R") else self.false()
         if kind in ("G", "F"):
             (arg,) = args
             if arg.kind in ("true", "false"):
                 return arg
+            if kind == "G":
+                return self._always(lo, hi, arg)
             if lo == hi and lo == 0:
                 return arg
             return self._node(kind, args=(arg,), lo=lo * s, hi=hi * s, step=s)
@@ -164,7 +195,99 @@ class NNFBuilder:
             return self.temporal("F", lo, hi, right)
         if kind == "R" and left.kind == "false":
             return self.temporal("G", lo, hi, right)
+        if kind == "U":
+            state, _ = self._split(left)
+            if state is not None:  # left over every planning segment of a mission step
+                span = self._over(0, s - 1, self.held(state))
+                return self._node("U", args=(left, right, span), lo=lo * s, hi=hi * s, step=s)
         return self._node(kind, args=(left, right), lo=lo * s, hi=hi * s, step=s)
+
+    # ------------------------------------------------------------------ continuous path
+    def _over(self, lo: int, hi: int, arg: Node) -> Node:
+        """``G`` over planning-step offsets ``lo..hi`` (step 1) without simplification loops."""
+        if arg.kind in ("true", "false") or lo == hi == 0:
+            return arg
+        return self._node("G", args=(arg,), lo=lo, hi=hi, step=1)
+
+    def _split(self, node: Node) -> tuple[Node | None, Node | None]:
+        """``(state part, temporal part)`` of ``node`` (a conjunction is split by child)."""
+        if is_state(node):
+            return node, None
+        if node.kind == "and":
+            st = [c for c in node.args if is_state(c)]
+            tp = [c for c in node.args if not is_state(c)]
+            return (self.conj(st) if st else None), self.conj(tp)
+        return None, node
+
+    def _always(self, lo: int, hi: int, arg: Node) -> Node:
+        """``G[lo, hi] arg`` (mission steps): the state part on the continuous path.
+
+        The continuous interval ``[lo·Δ, hi·Δ]`` is the planning segments
+        ``lo·s .. hi·s − 1`` (each with both of its end samples); a one-sample window is
+        the sample. The temporal part is sampled at mission steps as before.
+        """
+        s = self.substeps
+        state, temporal = self._split(arg)
+        parts: list[Node] = []
+        if state is not None:
+            if lo == hi:
+                parts.append(self._over(lo * s, lo * s, state))
+            else:
+                parts.append(self._over(lo * s, hi * s - 1, self.held(state)))
+        if temporal is not None:
+            if lo == hi and lo == 0:
+                parts.append(temporal)
+            else:
+                parts.append(self._node("G", args=(temporal,), lo=lo * s, hi=hi * s, step=s))
+        return self.conj(parts)
+
+    def held(self, node: Node) -> Node:
+        """ "``node`` holds on the whole segment from planning step ``t`` to ``t + 1``".
+
+        ``node`` is a state formula (``lin``/``and``/``or``). Each predicate is replaced
+        by the predicates of its segment's Bernstein control points (:class:`Segment`);
+        ``and``/``or`` are kept, so a disjunct (an obstacle face) is chosen once per
+        segment and then holds at all of its control points. At the last planning step
+        (no segment after it) the offsets past the horizon drop out and the sample is left.
+        """
+        hit = self._held.get(node.uid)
+        if hit is not None:
+            return hit
+        k = node.kind
+        if k == "lin":
+            out = self._held_lin(node)
+        elif k == "and":
+            out = self.conj([self.held(c) for c in node.args])
+        elif k == "or":
+            out = self.disj([self.held(c) for c in node.args])
+        else:
+            out = node
+        self._held[node.uid] = out
+        return out
+
+    def _held_lin(self, p: Node) -> Node:
+        ends = self._node("G", args=(p,), lo=0, hi=1, step=1)  # P0 = x[t], P2 = x[t+1]
+        seg = self.segment
+        if seg is None or not seg.velocity:
+            return ends  # straight segments: the ends are the control points
+        a = dict(p.coeffs)
+        vel = seg.velocity
+        pos = {i: c for i, c in a.items() if i in vel}
+        if not pos:
+            return ends  # velocities are linear in time: the ends suffice
+        h = 0.5 * seg.dt_s
+        mixed = any(i not in vel for i in a)
+        # middle control point written at t+1: a_p·(p − v·Δt/2) + a_v·v, v at t+1
+        back = dict(a)
+        for i, c in pos.items():
+            back[vel[i]] = back.get(vel[i], 0.0) - c * h
+        parts = [ends, self._node("G", args=(self.lin(back, p.b, p.robust),), lo=1, hi=1, step=1)]
+        if mixed:  # and at t: a_p·(p + v·Δt/2) + a_v·v; the middle one is their mean
+            fwd = dict(a)
+            for i, c in pos.items():
+                fwd[vel[i]] = fwd.get(vel[i], 0.0) + c * h
+            parts.append(self.lin(fwd, p.b, p.robust))
+        return self.conj(parts)
 
     # ------------------------------------------------------------------ conversion
     def convert(self, f: Formula, negate: bool = False) -> Node:

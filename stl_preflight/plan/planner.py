@@ -23,7 +23,7 @@ from stl_preflight.mission.model import Mission
 from stl_preflight.plan.problem import PlanProblem, build_problem
 from stl_preflight.plan.solve import ProgressFn, SolveReport, solve_model
 from stl_preflight.stl.ast import Formula, Not, TimeUnit
-from stl_preflight.stl.robustness import formula_horizon, robustness, robustness_at
+from stl_preflight.stl.robustness import robustness, robustness_at
 
 ACCEPT_TOL = 1e-6
 Array = NDArray[np.float64]
@@ -50,18 +50,14 @@ class Attempt:
         return self.build_s + self.report.time_s
 
 
-def planning_steps(formulas: Sequence[Formula], mission: Mission, time_unit: TimeUnit) -> int:
-    """Mission steps to plan: the horizon, or longer if a formula needs more signal."""
-    need = [
-        formula_horizon(
-            f,
-            time_unit=time_unit,
-            time_step_s=mission.time_step_s,
-            horizon_steps=mission.horizon_steps,
-        )
-        for f in formulas
-    ]
-    return max([mission.horizon_steps, *need])
+def planning_steps(mission: Mission) -> int:
+    """Mission steps to plan: the horizon, which is the end of the flight.
+
+    Every temporal window is intersected with ``[0, horizon_steps]`` (:meth:`.nnf.
+    NNFBuilder.temporal`), so a requirement that could only be met later makes the MILP
+    infeasible instead of lengthening the flight: no plan has more than ``H + 1`` samples.
+    """
+    return mission.horizon_steps
 
 
 def verify(
@@ -116,7 +112,7 @@ def plan_pieces(
     """Plan "every piece holds" and verify the plan on ``check`` (see the module docstring)."""
     t0 = time.perf_counter()
     if steps is None:
-        steps = planning_steps([check, *(f for _, f in pieces)], mission, time_unit)
+        steps = planning_steps(mission)
     problem = build_problem(
         pieces,
         mission,

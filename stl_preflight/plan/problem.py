@@ -1,7 +1,8 @@
 """Assemble one planning MILP: vehicle, bounds, map obstacles, STL pieces, objective.
 
 Variables (``N`` planning steps = mission steps × ``substeps``; step ``j`` is at
-``j·dt_s`` with ``dt_s = time_step_s / substeps``):
+``j·dt_s`` with ``dt_s = time_step_s / substeps``; ``N`` never exceeds the horizon: the
+flight ends there):
 
 * states ``x[j]`` (``j = 0..N``) bounded by the workspace and ``±max_speed``; ``x[0]``
   fixed to the start; inputs ``u[j]`` (``j = 0..N−1``) bounded by ``±max_accel``
@@ -11,11 +12,13 @@ Variables (``N`` planning steps = mission steps × ``substeps``; step ``j`` is a
   fixed to the margin for ``min_effort``/``earliest``, ``r >= margin`` maximised for
   ``max_robustness``.
 
-Map obstacles (``role: obstacle``) are avoided at every planning step they are active,
-whatever the STL says, and *between* consecutive steps too: a convex piece of the
-obstacle's complement (a face's half-plane) must hold at both ends of each segment
-``x[j] → x[j+1]``, so the straight segment between the samples misses the obstacle (a
-30 s mission step cannot jump over a wall).
+The plan is constrained on the continuous path the vehicle flies, not only at its
+samples (:mod:`.path`: each segment's Bernstein control points): the workspace box on
+every segment, map obstacles (``role: obstacle``, whatever the STL says) on every segment
+while they are active, and the state part of every ``G`` body and ``U`` left side over its
+whole interval (:meth:`.nnf.NNFBuilder.held`). ``F`` and the right side of ``U`` are met
+at a sample. ``substeps`` > 1 refines the grid (waypoints every ``dt_s``; the STL is
+still read at mission steps), which also brings the control points closer to the path.
 
 Objectives (each with the margin ``m``; ``ε``-weighted effort breaks ties):
 
@@ -43,6 +46,7 @@ from stl_preflight.plan.dynamics import LinearModel, discretise, reachable_box
 from stl_preflight.plan.encode import Encoder
 from stl_preflight.plan.model import INF, MilpModel, ModelBuilder
 from stl_preflight.plan.nnf import NNFBuilder, Node, robustness_bound
+from stl_preflight.plan.path import segment_of, workspace_rows
 from stl_preflight.plan.rbound import robustness_bounds
 from stl_preflight.stl.ast import Formula, TimeUnit
 
@@ -144,6 +148,14 @@ def build_problem(
             f"substeps must be >= 1, got {substeps}", where="substeps", fix="use substeps=1 or more"
         )
     k_steps = int(steps if steps is not None else mission.horizon_steps)
+    if not 0 <= k_steps <= mission.horizon_steps:
+        raise SpecError(
+            f"cannot plan {k_steps} steps on a mission whose flight ends at step "
+            f"{mission.horizon_steps}",
+            where="steps",
+            fix=f"plan at most horizon_steps={mission.horizon_steps} steps (or raise the "
+            "mission's horizon_steps)",
+        )
     n_fine = k_steps * substeps
     ws = {"x": mission.workspace.x, "y": mission.workspace.y}
     if mission.workspace.z is not None:
@@ -175,6 +187,7 @@ def build_problem(
         n_fine * m, np.tile(dyn.input_lo, n_fine), np.tile(dyn.input_hi, n_fine)
     ).reshape(n_fine, m)
     _dynamics_rows(mb, dyn, x_index, u_index)
+    workspace_rows(mb, dyn, x_index, first=1 if outside else 0)
 
     # ---- robustness variable
     r_col = int(mb.add_cols(1, margin, margin if objective != "max_robustness" else INF)[0])
@@ -187,6 +200,7 @@ def build_problem(
         horizon_steps=mission.horizon_steps,
         substeps=substeps,
         margin=margin,
+        segment=segment_of(dyn),
     )
     enc = Encoder(mb, x_index, hull=hull)
     roots: list[Node] = []
@@ -340,20 +354,16 @@ def _completion(mb: ModelBuilder, enc: Encoder, n_fine: int) -> IntArray:
     return d
 
 
-def _segment(nnf: NNFBuilder, node: Node) -> Node:
-    """Each convex piece of a state formula must hold at ``j`` and ``j + 1``."""
-    if node.kind == "lin":
-        return nnf._node("G", args=(node,), lo=0, hi=1, step=1)
-    if node.kind == "and":
-        return nnf.conj([_segment(nnf, c) for c in node.args])
-    if node.kind == "or":
-        return nnf.disj([_segment(nnf, c) for c in node.args])
-    return node
-
-
 def _obstacles(
     mission: Mission, nnf: NNFBuilder, enc: Encoder, k_steps: int, substeps: int
 ) -> list[Node]:
+    """Every map obstacle avoided on the continuous path while it is active.
+
+    An active window ``[a, b]`` (mission steps, clipped to the plan) is the continuous
+    interval ``[a·Δ, b·Δ]``: the planning segments ``a·s .. b·s − 1`` are held outside
+    (:meth:`.nnf.NNFBuilder.held`, which covers their end samples too), a one-step window
+    is the sample ``a·s``. An always-active obstacle is avoided on every segment.
+    """
     from stl_preflight.mission.geometry import region_formula
     from stl_preflight.stl.ast import Not
 
@@ -361,25 +371,34 @@ def _obstacles(
     roots: list[Node] = []
     for region in mission.obstacles():
         windows = mission.active_windows(region)
-        if windows is None:
-            active = np.ones(n_fine + 1, dtype=bool)
-        else:
-            mission_active = np.zeros(k_steps + 1, dtype=bool)
-            for a, b in windows:
-                lo, hi = max(a, 0), min(b, k_steps)
-                if lo <= hi:
-                    mission_active[lo : hi + 1] = True
-            j = np.arange(n_fine + 1)
-            active = (
-                mission_active[j // substeps]
-                | mission_active[np.minimum(-(-j // substeps), k_steps)]
-            )
-        if not active.any():
+        spans = [(0, k_steps)] if windows is None else list(windows)
+        seg = np.zeros(max(n_fine, 0), dtype=bool)  # segment j → j+1 held outside
+        point = np.zeros(n_fine + 1, dtype=bool)  # sample held outside
+        for a, b in spans:
+            lo, hi = max(a, 0), min(b, k_steps)
+            if lo > hi:
+                continue
+            if lo == hi:
+                point[lo * substeps] = True
+            else:
+                seg[lo * substeps : hi * substeps] = True
+        ends = _segment_ends(seg, n_fine)
+        covered = ends | point
+        if not covered.any():
             continue
         avoid = nnf.convert(Not(region_formula(region, mission.state_vars)))
-        seg = _segment(nnf, avoid)
-        ts = np.nonzero(active)[0].astype(np.int64)
-        enc.enc(seg, ts, np.full(ts.size, -1, dtype=np.int64))
-        enc.mark_done(avoid, ts)  # the spec's own "!obstacle" at these steps is implied
+        ts = np.nonzero(seg)[0].astype(np.int64)
+        enc.enc(nnf.held(avoid), ts, np.full(ts.size, -1, dtype=np.int64))
+        tp = np.nonzero(point & ~ends)[0].astype(np.int64)
+        enc.enc(avoid, tp, np.full(tp.size, -1, dtype=np.int64))
+        enc.mark_done(avoid, np.nonzero(covered)[0].astype(np.int64))  # the spec's "!o" is implied
         roots.append(avoid)
     return roots
+
+
+def _segment_ends(seg: NDArray[np.bool_], n_fine: int) -> NDArray[np.bool_]:
+    """Samples ``0..n_fine`` that are an end of a segment flagged in ``seg``."""
+    out = np.zeros(n_fine + 1, dtype=bool)
+    out[:-1] |= seg
+    out[1:] |= seg
+    return out

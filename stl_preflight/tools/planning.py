@@ -184,7 +184,7 @@ def plan_mission(
     dec = decompose(parsed, level, set_size=lambda f: set_size(f, m))
     pieces = [(s.id, s.formula) for s in dec.subformulas]
     original = parsed.formula
-    steps = planning_steps([original, *(f for _, f in pieces)], m, parsed.time_unit)
+    steps = planning_steps(m)
     margin = float(settings.min_robustness_margin)
     common: dict[str, Any] = dict(
         check=original,
