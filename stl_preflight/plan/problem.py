@@ -7,6 +7,8 @@ flight ends there):
 * states ``x[j]`` (``j = 0..N``) bounded by the workspace and ``±max_speed``; ``x[0]``
   fixed to the start; inputs ``u[j]`` (``j = 0..N−1``) bounded by ``±max_accel``
   (double integrator) or ``±max_speed`` (single integrator: the input is the velocity);
+  with ``speed_limit``/``accel_limit: norm`` (the default) also an inscribed polygon of
+  the horizontal norm (:mod:`.limits`);
 * exact ZOH dynamics ``x[j+1] = Ad x[j] + Bd u[j]`` (:mod:`.dynamics`);
 * ``r``: the robustness variable, in every robust predicate row (``a·x + r <= b``);
   fixed to the margin for ``min_effort``/``earliest``, ``r >= margin`` maximised for
@@ -44,6 +46,7 @@ from stl_preflight.errors import SpecError
 from stl_preflight.mission.model import Mission
 from stl_preflight.plan.dynamics import LinearModel, discretise, reachable_box
 from stl_preflight.plan.encode import Encoder
+from stl_preflight.plan.limits import norm_rows
 from stl_preflight.plan.model import INF, MilpModel, ModelBuilder
 from stl_preflight.plan.nnf import NNFBuilder, Node, robustness_bound
 from stl_preflight.plan.path import segment_of, workspace_rows
@@ -188,6 +191,7 @@ def build_problem(
     ).reshape(n_fine, m)
     _dynamics_rows(mb, dyn, x_index, u_index)
     workspace_rows(mb, dyn, x_index, first=1 if outside else 0)
+    asm.notes.extend(norm_rows(mb, mission.vehicle, dyn, x_index, u_index))
 
     # ---- robustness variable
     r_col = int(mb.add_cols(1, margin, margin if objective != "max_robustness" else INF)[0])
