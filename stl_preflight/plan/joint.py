@@ -13,11 +13,16 @@ one by one may be infeasible together):
   is a found plan, so minimality is proven unless a re-solve timed out — then it says so);
 * a timeout → ``unknown`` (the caller keeps ``pieces_feasible``).
 
-Infeasibility is proven with margin 0 (robustness >= 0), not the planning margin: a spec
-that is only feasible with less robustness than the margin is ``unknown``, never
-``infeasible``. A nonlinear predicate planned on an inner approximation cannot prove
-infeasibility either (``unknown``). Infeasible means: on the planning grid (the mission's
-steps, exact discretised dynamics, map obstacles avoided between samples).
+Infeasibility is proven with margin 0 (robustness >= 0), not the planning margin, and on
+the *relaxed* model (:func:`.problem.build_problem` ``relaxed``: requirements and
+obstacles at the samples only, norm bounds by circumscribed polygons), whose feasible set
+contains every plan that meets the pieces on the continuous path; the witness comes from
+the planner's conservative model (safe between samples). A spec that is only feasible
+with less robustness than the margin, or whose only plans need the room the conservative
+path constraints give away, is ``unknown``, never ``infeasible``. A nonlinear predicate
+planned on an inner approximation cannot prove infeasibility either (``unknown``).
+Infeasible means: on the planning grid (the mission's steps, inputs held per step, exact
+discretised dynamics, horizon = the end of the flight).
 """
 
 from __future__ import annotations
@@ -122,7 +127,7 @@ def joint_feasibility(
             **kw,
         )
 
-    def build(with_margin: float, switchable: bool = False) -> PlanProblem:
+    def build(with_margin: float, switchable: bool = False, relaxed: bool = False) -> PlanProblem:
         return build_problem(
             pieces,
             m,
@@ -131,6 +136,7 @@ def joint_feasibility(
             margin=with_margin,
             steps=steps,
             switchable=switchable,
+            relaxed=relaxed,
         )
 
     # 1. a witness with the planning margin (all pieces required: the planner's own model,
@@ -175,13 +181,15 @@ def joint_feasibility(
             "so this proves nothing",
         )
 
-    # 2. prove it without the margin
-    status, x = feasible(build(0.0), set(ids), left())
+    # 2. prove it without the margin, on the relaxation (samples only, outer polygons)
+    status, x = feasible(build(0.0, relaxed=True), set(ids), left())
     if x is not None:
         return done(
             "unknown",
-            f"the pieces hold together only with robustness below the margin {margin:g} (a plan with "
-            "robustness >= 0 exists); too tight to fly safely",
+            f"no joint plan with the margin {margin:g} on the continuous path was found, but a "
+            "trajectory with robustness >= 0 at the samples exists: the pieces may hold together "
+            "only below the margin (too tight to fly safely), or between samples the planner's "
+            "conservative path constraints rule it out (a smaller time_step_s would tell)",
         )
     if status != "infeasible":
         return done(
@@ -190,7 +198,7 @@ def joint_feasibility(
         )
 
     # 3. deletion filter (one switchable model: a piece is dropped by fixing its switch to 0)
-    prob0 = build(0.0, switchable=True)
+    prob0 = build(0.0, switchable=True, relaxed=True)
     keep = list(ids)
     minimal = True
     for sid in list(ids):

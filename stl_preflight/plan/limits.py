@@ -34,14 +34,18 @@ IntArray = NDArray[np.int64]
 SIDES = 16
 
 
-def polygon_rows(mb: ModelBuilder, xy: IntArray, bound: float) -> None:
-    """``−R <= n_i·(c_x, c_y) <= R`` for each row ``(c_x, c_y)`` of the column pairs ``xy``."""
+def polygon_rows(mb: ModelBuilder, xy: IntArray, bound: float, inscribed: bool = True) -> None:
+    """``−R <= n_i·(c_x, c_y) <= R`` for each row ``(c_x, c_y)`` of the column pairs ``xy``.
+
+    ``inscribed=False``: the circumscribed polygon (``R = bound``, it contains the disc),
+    for a relaxation that proves infeasibility.
+    """
     k = xy.shape[0]
     if k == 0:
         return
     half = SIDES // 2
     theta = 2.0 * math.pi * np.arange(half) / SIDES
-    radius = bound * math.cos(math.pi / SIDES)
+    radius = bound * math.cos(math.pi / SIDES) if inscribed else bound
     n_rows = k * half
     row = np.tile(np.arange(n_rows), 2)
     col = np.concatenate([np.repeat(xy[:, 0], half), np.repeat(xy[:, 1], half)])
@@ -59,12 +63,18 @@ def note(what: str, bound: float, unit: str) -> str:
 
 
 def norm_rows(
-    mb: ModelBuilder, vehicle: Vehicle, dyn: LinearModel, x: IntArray, u: IntArray
+    mb: ModelBuilder,
+    vehicle: Vehicle,
+    dyn: LinearModel,
+    x: IntArray,
+    u: IntArray,
+    inscribed: bool = True,
 ) -> list[str]:
     """Post the polygon rows that ``vehicle``'s ``norm`` limits ask for; returns the notes.
 
     ``x[j]``, ``u[j]``: the state and input columns of step ``j``. The start's velocity
-    (``x[0]``, fixed) is left alone: it is given, not planned.
+    (``x[0]``, fixed) is left alone: it is given, not planned. ``inscribed=False``: the
+    circumscribed polygons of a relaxation (no notes: it plans nothing to fly).
     """
     notes: list[str] = []
     names, inputs = dyn.state_names, dyn.input_names
@@ -73,9 +83,10 @@ def norm_rows(
             xy = x[1:][:, [names.index("vx"), names.index("vy")]]
         else:
             xy = u[:, [inputs.index("vx"), inputs.index("vy")]]
-        polygon_rows(mb, xy, float(vehicle.max_speed))
+        polygon_rows(mb, xy, float(vehicle.max_speed), inscribed)
         notes.append(note("speed", float(vehicle.max_speed), "m/s"))
     if vehicle.accel_limit == "norm" and "ax" in inputs:
-        polygon_rows(mb, u[:, [inputs.index("ax"), inputs.index("ay")]], float(vehicle.accel))
+        axy = u[:, [inputs.index("ax"), inputs.index("ay")]]
+        polygon_rows(mb, axy, float(vehicle.accel), inscribed)
         notes.append(note("acceleration", float(vehicle.accel), "m/s²"))
-    return notes
+    return notes if inscribed else []

@@ -95,6 +95,7 @@ class NNFBuilder:
     substeps: int = 1
     margin: float = 0.0
     segment: Segment | None = None
+    continuous: bool = True  # False: every requirement at samples only (a relaxation)
     approximations: list[Approximation] = field(default_factory=list)
     has_equality: bool = False
     _table: dict[tuple[object, ...], Node] = field(default_factory=dict)
@@ -195,7 +196,7 @@ class NNFBuilder:
             return self.temporal("F", lo, hi, right)
         if kind == "R" and left.kind == "false":
             return self.temporal("G", lo, hi, right)
-        if kind == "U":
+        if kind == "U" and self.continuous:
             state, _ = self._split(left)
             if state is not None:  # left over every planning segment of a mission step
                 span = self._over(0, s - 1, self.held(state))
@@ -224,9 +225,14 @@ class NNFBuilder:
 
         The continuous interval ``[lo·Δ, hi·Δ]`` is the planning segments
         ``lo·s .. hi·s − 1`` (each with both of its end samples); a one-sample window is
-        the sample. The temporal part is sampled at mission steps as before.
+        the sample. The temporal part is sampled at mission steps as before. Without
+        ``continuous`` all of it is read at the mission steps only (implied by the path).
         """
         s = self.substeps
+        if not self.continuous:
+            if lo == hi == 0:
+                return arg
+            return self._node("G", args=(arg,), lo=lo * s, hi=hi * s, step=s)
         state, temporal = self._split(arg)
         parts: list[Node] = []
         if state is not None:
@@ -249,7 +255,10 @@ class NNFBuilder:
         ``and``/``or`` are kept, so a disjunct (an obstacle face) is chosen once per
         segment and then holds at all of its control points. At the last planning step
         (no segment after it) the offsets past the horizon drop out and the sample is left.
+        Without ``continuous``: ``node`` itself (at the segment's first sample).
         """
+        if not self.continuous:
+            return node
         hit = self._held.get(node.uid)
         if hit is not None:
             return hit

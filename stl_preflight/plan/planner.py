@@ -143,6 +143,38 @@ def plan_pieces(
     return Attempt(problem, report, build_s, x, rho, map_rho, ok)
 
 
+def relaxed_status(
+    pieces: Sequence[tuple[str, Formula]],
+    mission: Mission,
+    *,
+    time_unit: TimeUnit,
+    margin: float,
+    steps: int,
+    time_limit_s: float,
+    threads: int = 0,
+) -> str:
+    """Solve the relaxed model of "every piece holds" (:func:`.problem.build_problem`).
+
+    The planner's own model is conservative (control points, inscribed polygons), so its
+    infeasibility proves nothing by itself; the relaxation contains every plan that the
+    continuous semantics accepts, so ``"infeasible"`` here is a proof (on the planning
+    grid). Returns the solve status (``infeasible``, ``optimal``/``feasible``, ``timeout``).
+    """
+    t0 = time.perf_counter()
+    problem = build_problem(
+        pieces,
+        mission,
+        time_unit=time_unit,
+        objective="min_effort",
+        margin=margin,
+        steps=steps,
+        relaxed=True,
+    )
+    model = problem.model.with_cost(np.zeros(problem.model.num_cols))
+    left = max(time_limit_s - (time.perf_counter() - t0), 0.05)
+    return solve_model(model, solver="highs", time_limit_s=left, threads=threads).outcome.status
+
+
 def waypoints(problem: PlanProblem, x: Array) -> list[dict[str, float]]:
     """Timed waypoints at every planning step: ``t_s``, positions, velocities, inputs."""
     s = problem.states(x)

@@ -129,6 +129,7 @@ def build_problem(
     switchable: bool = False,
     obstacles: bool = True,
     hull: bool = True,
+    relaxed: bool = False,
 ) -> PlanProblem:
     """The MILP for "all ``pieces`` hold at step 0" on ``mission``.
 
@@ -136,7 +137,11 @@ def build_problem(
     piece is implied by a column fixed to 1 (``switch_cols[id]``) that a caller can fix to
     0 to drop the piece without rebuilding (the joint check's deletion filter); ``hull``:
     encode a required disjunction of a few boxes by its convex hull (:mod:`.hull`) rather
-    than by big-M (the same plans; only the solve time differs).
+    than by big-M (the same plans; only the solve time differs); ``relaxed``: the
+    *outer* model that proves infeasibility — every requirement and obstacle at the
+    samples only, no workspace rows between them, norm bounds by circumscribed polygons —
+    whose feasible set contains every plan that the continuous semantics accepts (the
+    default, inner model's constraints imply that semantics; neither is exact).
     """
     if objective not in OBJECTIVES:
         raise SpecError(
@@ -190,8 +195,9 @@ def build_problem(
         n_fine * m, np.tile(dyn.input_lo, n_fine), np.tile(dyn.input_hi, n_fine)
     ).reshape(n_fine, m)
     _dynamics_rows(mb, dyn, x_index, u_index)
-    workspace_rows(mb, dyn, x_index, first=1 if outside else 0)
-    asm.notes.extend(norm_rows(mb, mission.vehicle, dyn, x_index, u_index))
+    if not relaxed:
+        workspace_rows(mb, dyn, x_index, first=1 if outside else 0)
+    asm.notes.extend(norm_rows(mb, mission.vehicle, dyn, x_index, u_index, not relaxed))
 
     # ---- robustness variable
     r_col = int(mb.add_cols(1, margin, margin if objective != "max_robustness" else INF)[0])
@@ -205,6 +211,7 @@ def build_problem(
         substeps=substeps,
         margin=margin,
         segment=segment_of(dyn),
+        continuous=not relaxed,
     )
     enc = Encoder(mb, x_index, hull=hull)
     roots: list[Node] = []
@@ -366,7 +373,8 @@ def _obstacles(
     An active window ``[a, b]`` (mission steps, clipped to the plan) is the continuous
     interval ``[a·Δ, b·Δ]``: the planning segments ``a·s .. b·s − 1`` are held outside
     (:meth:`.nnf.NNFBuilder.held`, which covers their end samples too), a one-step window
-    is the sample ``a·s``. An always-active obstacle is avoided on every segment.
+    is the sample ``a·s``. An always-active obstacle is avoided on every segment. In a
+    relaxed problem (``nnf.continuous`` off) every covered sample, and nothing between.
     """
     from stl_preflight.mission.geometry import region_formula
     from stl_preflight.stl.ast import Not
@@ -391,9 +399,12 @@ def _obstacles(
         if not covered.any():
             continue
         avoid = nnf.convert(Not(region_formula(region, mission.state_vars)))
-        ts = np.nonzero(seg)[0].astype(np.int64)
-        enc.enc(nnf.held(avoid), ts, np.full(ts.size, -1, dtype=np.int64))
-        tp = np.nonzero(point & ~ends)[0].astype(np.int64)
+        samples = covered  # a relaxation: avoided at the samples only
+        if nnf.continuous:
+            ts = np.nonzero(seg)[0].astype(np.int64)
+            enc.enc(nnf.held(avoid), ts, np.full(ts.size, -1, dtype=np.int64))
+            samples = point & ~ends
+        tp = np.nonzero(samples)[0].astype(np.int64)
         enc.enc(avoid, tp, np.full(tp.size, -1, dtype=np.int64))
         enc.mark_done(avoid, np.nonzero(covered)[0].astype(np.int64))  # the spec's "!o" is implied
         roots.append(avoid)

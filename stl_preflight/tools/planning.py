@@ -9,8 +9,11 @@ decomposition is infeasible but was not exact, the original spec is planned too 
 saying ``infeasible`` (a conservative rewrite can lose plans). Statuses:
 
 * ``planned``: a plan the monitor accepted (``plan_id`` set, stored);
-* ``infeasible``: the MILP is proven infeasible (no plan with the margin exists on the
-  planning grid); ``timeout``: no plan found within ``time_limit_s``;
+* ``infeasible``: proven: the relaxed MILP (requirements at the samples only, which every
+  plan that is safe on its continuous path meets) has no point with the margin on the
+  planning grid; ``no_plan``: the planner's conservative model (continuous-path control
+  points, inscribed speed polygons) has no plan, but the relaxation was not proven
+  infeasible; ``timeout``: no plan found within ``time_limit_s``;
 * ``error``: the solver failed, or its plan was rejected by the monitor (a bug: reported,
   never stored).
 """
@@ -33,6 +36,7 @@ from stl_preflight.plan.planner import (
     plan_pieces,
     plan_record,
     planning_steps,
+    relaxed_status,
     solver_stats,
     waypoints,
 )
@@ -44,7 +48,7 @@ from stl_preflight.stl.printer import to_spec_dict
 from stl_preflight.store import Store
 from stl_preflight.tools.common import check_level, open_store, picture_path, spec_mapping
 
-PlanStatus = Literal["planned", "infeasible", "timeout", "error"]
+PlanStatus = Literal["planned", "infeasible", "no_plan", "timeout", "error"]
 
 
 class Waypoint(BaseModel):
@@ -247,13 +251,39 @@ def plan_mission(
     x = attempt.x
     if x is None:
         status: PlanStatus
+        where = (
+            "the original spec"
+            if planned_on == "original" or dec.exact
+            else f"the level-{level} pieces"
+        )
+        proof = "infeasible"
         if attempt.status == "infeasible":
-            status = "infeasible"
-            where = (
-                "the original spec"
-                if planned_on == "original" or dec.exact
-                else f"the level-{level} pieces"
+            planned = [("original", original)] if planned_on == "original" else pieces
+            proof = relaxed_status(
+                planned,
+                m,
+                time_unit=parsed.time_unit,
+                margin=margin,
+                steps=steps,
+                time_limit_s=max(time_limit_s - (time.perf_counter() - t_start), 0.5),
+                threads=settings.solver_threads,
             )
+        if attempt.status == "infeasible" and proof != "infeasible":
+            status = "no_plan"
+            message = (
+                f"no plan satisfies {where} on mission {m.name!r} with margin {margin:g} on the "
+                "continuous path the vehicle flies (the planner's path and speed constraints are "
+                "conservative), but the spec is not proven infeasible: "
+                + (
+                    f"a trajectory meets it at the samples, {prob.dynamics.dt_s:g} s apart"
+                    if proof in ("optimal", "feasible")
+                    else f"the relaxed check ended with {proof}"
+                )
+                + "; run check_feasibility for the verdict, or give the plan more room "
+                "(wider gaps, a later deadline, substeps=2)"
+            )
+        elif attempt.status == "infeasible":
+            status = "infeasible"
             message = (
                 f"no trajectory satisfies {where} on mission {m.name!r} with robustness margin {margin:g} "
                 f"within {steps} steps (MILP proven infeasible"

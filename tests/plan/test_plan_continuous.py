@@ -166,7 +166,8 @@ def test_interval_held_disjunction_holds_between_samples(
 def test_nested_eventualities_past_the_horizon_are_not_planned(
     settings: Settings, store: Store
 ) -> None:
-    # school-bus: 60 steps; "g1 then g2 then g3" used to be planned over 181 samples
+    # school-bus: 60 steps; "g1 then g2 then g3" used to be planned over 181 samples.
+    # (No proof either: 30 s apart, the samples alone can hop into g3's pocket.)
     result = plan_mission(
         {"STL_formula": "F[0,60](g1 & F[0,60](g2 & F[0,60] g3))"},
         "school-bus",
@@ -175,7 +176,7 @@ def test_nested_eventualities_past_the_horizon_are_not_planned(
         time_limit_s=20,
         pictures=False,
     )
-    assert result.status == "infeasible" and not result.waypoints
+    assert result.status == "no_plan" and not result.waypoints
     assert result.horizon_steps == 60
 
 

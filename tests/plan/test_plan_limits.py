@@ -85,3 +85,17 @@ def test_double_integrator_bounds_speed_and_acceleration(
         assert max(abs(w.vx) for w in result.waypoints) <= 1.0 + 1e-6
         assert max(abs(w.ax or 0.0) for w in result.waypoints) <= 0.5 + 1e-6
         assert a.max() > 0.5 + 1e-3
+
+
+def test_only_the_polygons_slack_is_no_plan_not_infeasible(
+    settings: Settings, store: Store
+) -> None:
+    # 7.95 m due east in 8 s needs 0.994 m/s: within the 1 m/s disc, outside the inscribed
+    # 16-gon (0.981 m/s along x). Not a proof of infeasibility, so not "infeasible".
+    mission = {
+        **diagonal(8, SINGLE),
+        "regions": [{"name": "goal", "box": [8.4, 8.5, 0, 1], "role": "goal"}],
+    }
+    result = plan(mission, settings, store)
+    assert result.status == "no_plan" and not result.waypoints
+    assert "not proven infeasible" in result.message

@@ -78,9 +78,12 @@ def test_school_bus_is_infeasible_without_a_plan(settings: Settings, store: Stor
         store=store,
         time_limit_s=60,
     )
-    assert result.status == "infeasible"
+    # no plan is safe on the continuous path; with 30 s between samples the sample-only
+    # relaxation can hop over the school zone, so the planner does not claim a proof
+    # (check_feasibility's reachability does: the g3 piece)
+    assert result.status == "no_plan"
     assert result.plan_id is None and not result.waypoints
-    assert "infeasible" in result.message and store.list_ids("plan") == []
+    assert "not proven infeasible" in result.message and store.list_ids("plan") == []
 
 
 def test_infeasible_deadline_gets_no_plan(settings: Settings, store: Store) -> None:
