@@ -46,6 +46,7 @@ class Settings:
     joint_time_limit_s: float = 20.0
     # planning
     plan_time_limit_s: float = 30.0
+    max_plan_variables: int = 100_000  # estimated MILP size refused beyond this (plan/budget.py)
     min_robustness_margin: float = 0.05
     solver_threads: int = (
         0  # 0: the solver's default (HiGHS races two 1-thread feasibility solves); 1: one thread

@@ -36,9 +36,11 @@ import numpy as np
 from pydantic import BaseModel, Field
 
 from stl_preflight.config import Settings
+from stl_preflight.errors import BudgetError
 from stl_preflight.mission.loader import load_mission
 from stl_preflight.mission.model import Mission
 from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.plan.budget import BuildClock
 from stl_preflight.plan.planner import Attempt, plan_record, planning_steps, verify
 from stl_preflight.plan.problem import PlanProblem, build_problem
 from stl_preflight.plan.solve import SolveReport, solve_model
@@ -137,92 +139,100 @@ def joint_feasibility(
             steps=steps,
             switchable=switchable,
             relaxed=relaxed,
+            max_variables=settings.max_plan_variables,
+            clock=BuildClock.within(left()),
         )
 
-    # 1. a witness with the planning margin (all pieces required: the planner's own model,
-    #    which is tighter than the switchable one of the deletion filter)
-    prob = build(margin)
-    status, x = feasible(prob, set(ids), left())
-    if x is not None:
-        rho, map_rho = verify(prob, x, decomposition.original, m, tu)
-        ok = rho >= -1e-6 and (map_rho is None or map_rho >= -1e-6)
-        if ok:
-            store = store or Store(settings.db_path)
-            attempt = Attempt(prob, last[0], 0.0, x, rho, map_rho, True)
-            record = plan_record(
-                _raw(spec, parsed),
-                m,
-                attempt,
-                level=decomposition.level,
-                objective="feasibility",
-                steps=steps,
-            )
-            plan_id = store.put("plan", record)
+    def search() -> JointResult:
+        # 1. a witness with the planning margin (all pieces required: the planner's own model,
+        #    which is tighter than the switchable one of the deletion filter)
+        prob = build(margin)
+        status, x = feasible(prob, set(ids), left())
+        if x is not None:
+            rho, map_rho = verify(prob, x, decomposition.original, m, tu)
+            ok = rho >= -1e-6 and (map_rho is None or map_rho >= -1e-6)
+            if ok:
+                plans = store or Store(settings.db_path)
+                attempt = Attempt(prob, last[0], 0.0, x, rho, map_rho, True)
+                record = plan_record(
+                    _raw(spec, parsed),
+                    m,
+                    attempt,
+                    level=decomposition.level,
+                    objective="feasibility",
+                    steps=steps,
+                )
+                plan_id = plans.put("plan", record)
+                return done(
+                    "feasible",
+                    f"the pieces {', '.join(ids)} hold together: plan {plan_id} satisfies the original spec "
+                    f"(robustness {rho:.3g})",
+                    plan_id=plan_id,
+                    robustness=rho,
+                )
             return done(
-                "feasible",
-                f"the pieces {', '.join(ids)} hold together: plan {plan_id} satisfies the original spec "
-                f"(robustness {rho:.3g})",
-                plan_id=plan_id,
-                robustness=rho,
+                "unknown",
+                f"a joint plan was found but the monitor rejected it on the original spec (robustness {rho:.3g})",
             )
+        if status != "infeasible":
+            return done(
+                "unknown",
+                f"the joint check did not finish in {time_limit_s:g} s ({status}); the pieces may still conflict",
+            )
+        if prob.approximated:
+            return done(
+                "unknown",
+                "the joint MILP is infeasible, but it plans a nonlinear predicate on an inner approximation, "
+                "so this proves nothing",
+            )
+
+        # 2. prove it without the margin, on the relaxation (samples only, outer polygons)
+        status, x = feasible(build(0.0, relaxed=True), set(ids), left())
+        if x is not None:
+            return done(
+                "unknown",
+                f"no joint plan with the margin {margin:g} on the continuous path was found, but a "
+                "trajectory with robustness >= 0 at the samples exists: the pieces may hold together "
+                "only below the margin (too tight to fly safely), or between samples the planner's "
+                "conservative path constraints rule it out (a smaller time_step_s would tell)",
+            )
+        if status != "infeasible":
+            return done(
+                "unknown",
+                f"the margin-free joint check did not finish in {time_limit_s:g} s ({status})",
+            )
+
+        # 3. deletion filter (one switchable model: a piece is dropped by fixing its switch to 0)
+        prob0 = build(0.0, switchable=True, relaxed=True)
+        keep = list(ids)
+        minimal = True
+        for sid in list(ids):
+            trial = set(keep) - {sid}
+            if not trial:
+                continue
+            budget = left() / max(len(keep), 1)
+            if budget <= 0.05:
+                minimal = False
+                notes.append(
+                    "time ran out in the deletion filter: the conflicting set may not be minimal"
+                )
+                break
+            status, x = feasible(prob0, trial, budget)
+            if status == "infeasible":
+                keep = [k for k in keep if k != sid]
+            elif x is None:
+                minimal = False
+                notes.append(f"re-solve without {sid} did not finish: kept it")
+        texts = {s.id: s.text for s in decomposition.subformulas}
+        listing = "; ".join(f"{k}: {texts[k]}" for k in keep)
         return done(
-            "unknown",
-            f"a joint plan was found but the monitor rejected it on the original spec (robustness {rho:.3g})",
-        )
-    if status != "infeasible":
-        return done(
-            "unknown",
-            f"the joint check did not finish in {time_limit_s:g} s ({status}); the pieces may still conflict",
-        )
-    if prob.approximated:
-        return done(
-            "unknown",
-            "the joint MILP is infeasible, but it plans a nonlinear predicate on an inner approximation, "
-            "so this proves nothing",
+            "infeasible",
+            f"these subformulas cannot all hold together (each is needed for the conflict): {listing}",
+            conflict_ids=keep,
+            minimal=minimal,
         )
 
-    # 2. prove it without the margin, on the relaxation (samples only, outer polygons)
-    status, x = feasible(build(0.0, relaxed=True), set(ids), left())
-    if x is not None:
-        return done(
-            "unknown",
-            f"no joint plan with the margin {margin:g} on the continuous path was found, but a "
-            "trajectory with robustness >= 0 at the samples exists: the pieces may hold together "
-            "only below the margin (too tight to fly safely), or between samples the planner's "
-            "conservative path constraints rule it out (a smaller time_step_s would tell)",
-        )
-    if status != "infeasible":
-        return done(
-            "unknown",
-            f"the margin-free joint check did not finish in {time_limit_s:g} s ({status})",
-        )
-
-    # 3. deletion filter (one switchable model: a piece is dropped by fixing its switch to 0)
-    prob0 = build(0.0, switchable=True, relaxed=True)
-    keep = list(ids)
-    minimal = True
-    for sid in list(ids):
-        trial = set(keep) - {sid}
-        if not trial:
-            continue
-        budget = left() / max(len(keep), 1)
-        if budget <= 0.05:
-            minimal = False
-            notes.append(
-                "time ran out in the deletion filter: the conflicting set may not be minimal"
-            )
-            break
-        status, x = feasible(prob0, trial, budget)
-        if status == "infeasible":
-            keep = [k for k in keep if k != sid]
-        elif x is None:
-            minimal = False
-            notes.append(f"re-solve without {sid} did not finish: kept it")
-    texts = {s.id: s.text for s in decomposition.subformulas}
-    listing = "; ".join(f"{k}: {texts[k]}" for k in keep)
-    return done(
-        "infeasible",
-        f"these subformulas cannot all hold together (each is needed for the conflict): {listing}",
-        conflict_ids=keep,
-        minimal=minimal,
-    )
+    try:
+        return search()
+    except BudgetError as e:  # too large, or building ran out of time: no verdict
+        return done("unknown", f"the joint check was not run to the end: {e.message}")

@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from stl_preflight.mission.model import Mission
+from stl_preflight.plan.budget import BuildClock
 from stl_preflight.plan.problem import PlanProblem, build_problem
 from stl_preflight.plan.solve import ProgressFn, SolveReport, solve_model
 from stl_preflight.stl.ast import Formula, Not, TimeUnit
@@ -108,8 +109,13 @@ def plan_pieces(
     threads: int = 0,
     progress: ProgressFn | None = None,
     two_phase: bool = True,
+    max_variables: int | None = None,
 ) -> Attempt:
-    """Plan "every piece holds" and verify the plan on ``check`` (see the module docstring)."""
+    """Plan "every piece holds" and verify the plan on ``check`` (see the module docstring).
+
+    Building the model counts against ``time_limit_s`` (:class:`.budget.BuildTimeout`
+    past it); ``max_variables`` refuses an oversized model before it is built.
+    """
     t0 = time.perf_counter()
     if steps is None:
         steps = planning_steps(mission)
@@ -121,6 +127,8 @@ def plan_pieces(
         margin=margin,
         steps=steps,
         substeps=substeps,
+        max_variables=max_variables,
+        clock=BuildClock.within(time_limit_s),
     )
     build_s = time.perf_counter() - t0
     report = solve_model(
@@ -152,6 +160,7 @@ def relaxed_status(
     steps: int,
     time_limit_s: float,
     threads: int = 0,
+    max_variables: int | None = None,
 ) -> str:
     """Solve the relaxed model of "every piece holds" (:func:`.problem.build_problem`).
 
@@ -169,6 +178,8 @@ def relaxed_status(
         margin=margin,
         steps=steps,
         relaxed=True,
+        max_variables=max_variables,
+        clock=BuildClock.within(time_limit_s),
     )
     model = problem.model.with_cost(np.zeros(problem.model.num_cols))
     left = max(time_limit_s - (time.perf_counter() - t0), 0.05)

@@ -44,6 +44,8 @@ from numpy.typing import NDArray
 
 from stl_preflight.errors import SpecError
 from stl_preflight.mission.model import Mission
+from stl_preflight.plan.budget import BuildClock, estimate
+from stl_preflight.plan.budget import check as check_size
 from stl_preflight.plan.dynamics import LinearModel, discretise, reachable_box
 from stl_preflight.plan.encode import Encoder
 from stl_preflight.plan.limits import norm_rows
@@ -130,6 +132,8 @@ def build_problem(
     obstacles: bool = True,
     hull: bool = True,
     relaxed: bool = False,
+    max_variables: int | None = None,
+    clock: BuildClock | None = None,
 ) -> PlanProblem:
     """The MILP for "all ``pieces`` hold at step 0" on ``mission``.
 
@@ -141,7 +145,10 @@ def build_problem(
     *outer* model that proves infeasibility — every requirement and obstacle at the
     samples only, no workspace rows between them, norm bounds by circumscribed polygons —
     whose feasible set contains every plan that the continuous semantics accepts (the
-    default, inner model's constraints imply that semantics; neither is exact).
+    default, inner model's constraints imply that semantics; neither is exact);
+    ``max_variables``: refuse (:class:`.errors.BudgetError`) a model whose size
+    :func:`.budget.estimate` puts above it, before allocating anything; ``clock``: stop
+    with :class:`.budget.BuildTimeout` when building runs past its deadline.
     """
     if objective not in OBJECTIVES:
         raise SpecError(
@@ -172,6 +179,23 @@ def build_problem(
     asm = _Assembly()
     mb = asm.mb
     n, m = dyn.n, dyn.m
+    clock = clock or BuildClock()
+    nnf = NNFBuilder(
+        state_names=dyn.state_names,
+        time_unit=time_unit,
+        time_step_s=mission.time_step_s,
+        horizon_steps=mission.horizon_steps,
+        substeps=substeps,
+        margin=margin,
+        segment=segment_of(dyn),
+        continuous=not relaxed,
+    )
+    nodes = [(pid, nnf.convert(formula)) for pid, formula in pieces]
+    if max_variables is not None:
+        sized = [(node, 1) for _, node in nodes]
+        if obstacles:
+            sized += [(nnf.held(a), max(n_fine, 1)) for a in _avoid_nodes(mission, nnf)]
+        check_size(estimate(sized, n_fine, n, m), max_variables)
 
     # ---- states, inputs, dynamics
     lo = np.tile(dyn.state_lo, n_fine + 1)
@@ -203,23 +227,15 @@ def build_problem(
     r_col = int(mb.add_cols(1, margin, margin if objective != "max_robustness" else INF)[0])
 
     # ---- formulas
-    nnf = NNFBuilder(
-        state_names=dyn.state_names,
-        time_unit=time_unit,
-        time_step_s=mission.time_step_s,
-        horizon_steps=mission.horizon_steps,
-        substeps=substeps,
-        margin=margin,
-        segment=segment_of(dyn),
-        continuous=not relaxed,
-    )
+    clock.check("allocating the states")
     enc = Encoder(mb, x_index, hull=hull)
     roots: list[Node] = []
     if obstacles:
         roots.extend(_obstacles(mission, nnf, enc, k_steps, substeps))
+        clock.check("encoding the map's obstacles")
     switch_cols: dict[str, int] = {}
-    for pid, formula in pieces:
-        node = nnf.convert(formula)
+    for pid, node in nodes:
+        clock.check(f"encoding piece {pid}")
         roots.append(node)
         if switchable:
             col = int(mb.add_cols(1, 1.0, 1.0)[0])
@@ -235,7 +251,9 @@ def build_problem(
         box = (lo.reshape(n_fine + 1, n), hi.reshape(n_fine + 1, n))
         for node in roots:
             r_cap = min(r_cap, float(robustness_bounds(node, *box, step_memo)[0]))
+    clock.check("bounding the robustness")
     r_hi = enc.finalize(r_col, margin, r_cap)
+    clock.check("writing the predicate rows")
     if objective == "max_robustness":
         mb.set_upper(np.array([r_col]), r_hi)
 
@@ -258,6 +276,7 @@ def build_problem(
     cost = np.zeros(mb.num_cols)
     for cols, vals in cost_parts:
         cost[cols] += vals
+    clock.check("adding the objective")
     model = mb.build(cost=cost, offset=offset)
     for a in nnf.approximations:
         asm.notes.append(a.note)
@@ -376,12 +395,9 @@ def _obstacles(
     is the sample ``a·s``. An always-active obstacle is avoided on every segment. In a
     relaxed problem (``nnf.continuous`` off) every covered sample, and nothing between.
     """
-    from stl_preflight.mission.geometry import region_formula
-    from stl_preflight.stl.ast import Not
-
     n_fine = k_steps * substeps
     roots: list[Node] = []
-    for region in mission.obstacles():
+    for region, avoid in zip(mission.obstacles(), _avoid_nodes(mission, nnf), strict=True):
         windows = mission.active_windows(region)
         spans = [(0, k_steps)] if windows is None else list(windows)
         seg = np.zeros(max(n_fine, 0), dtype=bool)  # segment j → j+1 held outside
@@ -398,7 +414,6 @@ def _obstacles(
         covered = ends | point
         if not covered.any():
             continue
-        avoid = nnf.convert(Not(region_formula(region, mission.state_vars)))
         samples = covered  # a relaxation: avoided at the samples only
         if nnf.continuous:
             ts = np.nonzero(seg)[0].astype(np.int64)
@@ -409,6 +424,14 @@ def _obstacles(
         enc.mark_done(avoid, np.nonzero(covered)[0].astype(np.int64))  # the spec's "!o" is implied
         roots.append(avoid)
     return roots
+
+
+def _avoid_nodes(mission: Mission, nnf: NNFBuilder) -> list[Node]:
+    """ "Outside the obstacle" for every map obstacle, in ``mission.obstacles()`` order."""
+    from stl_preflight.mission.geometry import region_formula
+    from stl_preflight.stl.ast import Not
+
+    return [nnf.convert(Not(region_formula(r, mission.state_vars))) for r in mission.obstacles()]
 
 
 def _segment_ends(seg: NDArray[np.bool_], n_fine: int) -> NDArray[np.bool_]:

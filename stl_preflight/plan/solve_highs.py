@@ -72,6 +72,9 @@ _STATUS = {
 }
 
 
+SYMMETRY_MAX_COLS = 50_000  # larger models skip symmetry detection (see _prepared)
+
+
 def _prepared(
     model: MilpModel,
     *,
@@ -92,6 +95,10 @@ def _prepared(
         h.setOptionValue("threads", int(threads))
     if first_solution:
         h.setOptionValue("mip_max_improving_sols", 1)
+    if model.num_cols > SYMMETRY_MAX_COLS:
+        # HiGHS 1.16's symmetry detection ignores the time limit and the interrupt: on a
+        # 10,000-step plan (130k columns) it ran for minutes past a 20 s limit
+        h.setOptionValue("mip_detect_symmetry", False)
     start_idx, index, value = model.csc()
     status = h.passModel(
         model.num_cols,
@@ -253,8 +260,24 @@ def race_highs(
         th.start()
     outcomes: dict[int, SolveOutcome] = {}
     winner: int | None = None
+    deadline = t0 + time_limit_s
+    cancelled = False
+
+    def cancel_rest() -> None:
+        for j, h in enumerate(hs):
+            if j not in outcomes:
+                h.cancelSolve()
+
     while len(outcomes) < len(hs):
-        kind, i, obj, elapsed, msg = events.get()
+        try:  # a racer past its time limit (HiGHS misses it in some phases) is cancelled
+            kind, i, obj, elapsed, msg = events.get(
+                timeout=max(deadline - time.perf_counter(), 0.01)
+            )
+        except queue.Empty:
+            if not cancelled:
+                cancel_rest()
+                cancelled = True
+            continue
         if kind == "incumbent":
             if winner is None and on_incumbent is not None:
                 on_incumbent(obj, elapsed, msg)
@@ -263,9 +286,7 @@ def race_highs(
         outcomes[i] = _outcome(hs[i], models[i], t0)
         if winner is None and outcomes[i].status in ("optimal", "feasible", "infeasible"):
             winner = i
-            for j, h in enumerate(hs):
-                if j not in outcomes:
-                    h.cancelSolve()
+            cancel_rest()
     for th in threads_:
         th.join()
     if winner is None:  # nobody conclusive: the first racer's answer (a timeout or an error)

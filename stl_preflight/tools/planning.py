@@ -31,6 +31,7 @@ from stl_preflight.config import Settings
 from stl_preflight.mission.loader import load_mission
 from stl_preflight.mission.model import Mission
 from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.plan.budget import BuildTimeout
 from stl_preflight.plan.planner import (
     Attempt,
     plan_pieces,
@@ -201,8 +202,20 @@ def plan_mission(
         mip_gap=settings.plan_mip_gap,
         threads=settings.solver_threads,
         progress=progress,
+        max_variables=settings.max_plan_variables,
     )
-    attempt = plan_pieces(pieces, m, time_limit_s=time_limit_s, **common)
+    info = DecompositionInfo(
+        level=level,
+        planned_on="decomposed",
+        exact=dec.exact,
+        subformulas=[
+            {"id": s.id, "text": s.text, "rule": s.rule, "exact": s.exact} for s in dec.subformulas
+        ],
+    )
+    try:
+        attempt = plan_pieces(pieces, m, time_limit_s=time_limit_s, **common)
+    except BuildTimeout as e:
+        return _build_timeout(e, m, objective, margin, steps, substeps, info, t_start)
     planned_on: Literal["decomposed", "original"] = "decomposed"
     notes: list[str] = []
     if attempt.status == "infeasible" and not dec.exact:
@@ -211,14 +224,21 @@ def plan_mission(
             f"the level-{level} decomposition is infeasible but conservative; planned the original spec instead"
         )
         if remaining > 0.1:
-            attempt = plan_pieces([("original", original)], m, time_limit_s=remaining, **common)
-            planned_on = "original"
+            try:
+                attempt = plan_pieces([("original", original)], m, time_limit_s=remaining, **common)
+                planned_on = "original"
+            except BuildTimeout:
+                notes.append("the original spec's model could not be built in the time left")
         else:
             notes.append("no time left to plan the original spec")
     comparison: Comparison | None = None
     other: Attempt | None = None
     if compare_original and planned_on == "decomposed":
-        other = plan_pieces([("original", original)], m, time_limit_s=time_limit_s, **common)
+        try:
+            other = plan_pieces([("original", original)], m, time_limit_s=time_limit_s, **common)
+        except BuildTimeout:
+            notes.append("compare_original: the original spec's model could not be built in time")
+    if other is not None:
         comparison = Comparison(
             original_status=other.status,
             original_time_s=round(other.total_s, 4),
@@ -226,14 +246,7 @@ def plan_mission(
             original_robustness=other.robustness,
             speedup=round(other.total_s / attempt.total_s, 3) if attempt.total_s > 0 else None,
         )
-    info = DecompositionInfo(
-        level=level,
-        planned_on=planned_on,
-        exact=dec.exact,
-        subformulas=[
-            {"id": s.id, "text": s.text, "rule": s.rule, "exact": s.exact} for s in dec.subformulas
-        ],
-    )
+    info = info.model_copy(update={"planned_on": planned_on})
     prob = attempt.problem
     base: dict[str, Any] = dict(
         mission=m.name,
@@ -259,15 +272,19 @@ def plan_mission(
         proof = "infeasible"
         if attempt.status == "infeasible":
             planned = [("original", original)] if planned_on == "original" else pieces
-            proof = relaxed_status(
-                planned,
-                m,
-                time_unit=parsed.time_unit,
-                margin=margin,
-                steps=steps,
-                time_limit_s=max(time_limit_s - (time.perf_counter() - t_start), 0.5),
-                threads=settings.solver_threads,
-            )
+            try:
+                proof = relaxed_status(
+                    planned,
+                    m,
+                    time_unit=parsed.time_unit,
+                    margin=margin,
+                    steps=steps,
+                    time_limit_s=max(time_limit_s - (time.perf_counter() - t_start), 0.5),
+                    threads=settings.solver_threads,
+                    max_variables=settings.max_plan_variables,
+                )
+            except BuildTimeout:
+                proof = "timeout"
         if attempt.status == "infeasible" and proof != "infeasible":
             status = "no_plan"
             message = (
@@ -341,6 +358,49 @@ def plan_mission(
         notes=notes,
         pictures=pics,
         **base,
+    )
+
+
+def _build_timeout(
+    error: BuildTimeout,
+    m: Mission,
+    objective: str,
+    margin: float,
+    steps: int,
+    substeps: int,
+    info: DecompositionInfo,
+    t_start: float,
+) -> PlanResult:
+    """The ``timeout`` result of a model that could not be built within the time limit."""
+    took = round(time.perf_counter() - t_start, 4)
+    stats = SolverStats(
+        solver="none",
+        status="timeout",
+        time_s=took,
+        build_s=took,
+        solve_s=0.0,
+        nodes=0,
+        gap=None,
+        objective=None,
+        variables=0,
+        binaries=0,
+        constraints=0,
+    )
+    return PlanResult(
+        status="timeout",
+        message=f"{error.message}; {error.fix}",
+        mission=m.name,
+        objective=objective,
+        min_margin=margin,
+        time_step_s=m.time_step_s / substeps,
+        horizon_steps=steps,
+        decomposition=info,
+        solver=stats,
+        plan_id=None,
+        robustness=None,
+        map_robustness=None,
+        completion_step=None,
+        approximated=False,
     )
 
 
