@@ -1,7 +1,7 @@
 """stlpy's benchmark scenarios rewritten as our missions and specs (tests and bench).
 
 The numbers are those of ``stlpy.benchmarks`` and its examples (regions, seeds, start
-states, ``|u| <= 0.5``, ``|v| <= 1``, workspace = its state bounds); the dynamics are our
+states, ``|u| <= 0.5``, ``|v| <= 1`` per axis, workspace = its state bounds); the dynamics are our
 exact ZOH double integrator at 1 s steps (stlpy's own ``DoubleIntegrator`` is the Euler
 version; the oracle tests hand stlpy our matrices so both plan the same system). The
 random scenarios regenerate stlpy's regions from its seeds with the same legacy
@@ -47,7 +47,13 @@ def _mission(
             "workspace": {"x": list(workspace[0]), "y": list(workspace[1])},
             "time_step_s": 1.0,
             "horizon_steps": horizon,
-            "vehicle": {"model": "double_integrator", "max_speed": 1.0, "max_accel": 0.5},
+            "vehicle": {  # stlpy bounds each axis (a box), not the norm
+                "model": "double_integrator",
+                "max_speed": 1.0,
+                "max_accel": 0.5,
+                "speed_limit": "per_axis",
+                "accel_limit": "per_axis",
+            },
             "start": {"x": start[0], "y": start[1]},
             "regions": [{"name": n, "box": list(b), "role": role} for n, b, role in regions],
         }

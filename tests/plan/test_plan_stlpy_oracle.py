@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import pytest
 
@@ -49,6 +51,11 @@ def test_scenario_plan_accepted_by_both_monitors(
         time_limit_s=60,
         pictures=False,
     )
+    if sc.name == "stepping-stones" and not _stones_connect(sc):
+        # stlpy judges "on a stone" at the samples only; the vehicle flies between them,
+        # and no chain of touching stones leads from the start stone to the last one
+        assert result.status in ("no_plan", "infeasible") and not result.waypoints
+        return
     assert result.status == "planned" and result.plan_id
     assert (
         result.robustness is not None and result.robustness >= settings.min_robustness_margin - 1e-6
@@ -61,6 +68,24 @@ def test_scenario_plan_accepted_by_both_monitors(
     parsed = parse_for_mission(sc.spec, sc.mission)
     sig = {k: y6[i] for i, k in enumerate(("x", "y", "vx", "vy"))}
     assert stlpy_robustness(parsed.formula, sig, horizon_steps=sc.horizon) >= 0.0
+
+
+def _stones_connect(sc: scenarios.Scenario) -> bool:
+    """The start stone and the target stone are joined by a chain of touching stones."""
+    boxes = [r.box for r in sc.mission.regions]
+    assert all(b is not None for b in boxes)
+
+    def touch(p: Sequence[float], q: Sequence[float]) -> bool:
+        return p[0] <= q[1] and q[0] <= p[1] and p[2] <= q[3] and q[2] <= p[3]
+
+    seen, todo = {0}, [0]
+    while todo:
+        i = todo.pop()
+        for j, b in enumerate(boxes):
+            if j not in seen and touch(boxes[i], b):
+                seen.add(j)
+                todo.append(j)
+    return len(boxes) - 1 in seen
 
 
 def _gurobi_or_skip():
