@@ -244,3 +244,50 @@ def test_an_obstacle_written_only_in_the_stl_is_not_jumped(
     assert result.status == "planned"
     _, x, y = dense_path(waypoints(result))
     assert not inside(x, y, (4.0, 4.5, 0.0, 8.0)).any()
+
+
+def test_a_predicate_on_position_and_velocity_holds_between_samples(
+    settings: Settings, store: Store
+) -> None:
+    # approach x = 6 braking: x + 2·vx <= 6 all along the (quadratic) path
+    mission = {
+        **WALL,
+        "regions": [],
+        "vehicle": {"model": "double_integrator", "max_speed": 1.0, "max_accel": 1.0},
+    }
+    result = plan_mission(
+        {"STL_formula": "G[0,12](x + 2 * vx <= 6) & F[0,12](x >= 5.5)"},
+        mission,
+        objective="earliest",
+        settings=settings,
+        store=store,
+        time_limit_s=20,
+        pictures=False,
+    )
+    assert result.status == "planned"
+    wps = waypoints(result)
+    worst = -np.inf
+    for w0, w1 in itertools.pairwise(wps):
+        t = np.linspace(0.0, w1["t_s"] - w0["t_s"], PER_STEP + 1)
+        x = w0["x"] + w0["vx"] * t + 0.5 * w0["ax"] * t**2
+        vx = w0["vx"] + w0["ax"] * t
+        worst = max(worst, float((x + 2 * vx).max()))
+    assert worst <= 6.0 + TOL
+
+
+@pytest.mark.parametrize("substeps", [2])
+def test_finer_planning_grid_is_safe_between_its_samples(
+    substeps: int, settings: Settings, store: Store
+) -> None:
+    result = plan_mission(
+        {"STL_formula": "G[0,12](!wall) & F[0,12](goal)"},
+        {**WALL, "vehicle": {"model": "double_integrator", "max_speed": 1.0, "max_accel": 1.0}},
+        substeps=substeps,
+        settings=settings,
+        store=store,
+        time_limit_s=20,
+        pictures=False,
+    )
+    assert result.status == "planned" and len(result.waypoints) == 12 * substeps + 1
+    _, x, y = dense_path(waypoints(result))
+    assert not inside(x, y, (4.0, 4.5, 0.0, 8.0)).any()
