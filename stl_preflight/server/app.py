@@ -349,7 +349,7 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             "Call when check_feasibility said feasible or pieces_feasible. Plans a trajectory that "
             "satisfies the spec (MILP, HiGHS by default) and re-checks it with the robustness monitor "
             "on the ORIGINAL spec; only a plan that passes gets a plan_id (stored as plan://{plan_id}; "
-            "pass it to execute_on_drone). status infeasible or timeout: no plan (run "
+            "pass it to execute_on_drone). status infeasible, no_plan or timeout: no plan (run "
             "check_feasibility, or raise time_limit_s). The waypoints are left out unless detail=true."
         ),
     )
