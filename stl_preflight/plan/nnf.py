@@ -97,6 +97,7 @@ class NNFBuilder:
     segment: Segment | None = None
     continuous: bool = True  # False: every requirement at samples only (a relaxation)
     approximations: list[Approximation] = field(default_factory=list)
+    past_horizon: list[str] = field(default_factory=list)  # windows that cannot be met
     has_equality: bool = False
     _table: dict[tuple[object, ...], Node] = field(default_factory=dict)
     _memo: dict[tuple[int, bool], Node] = field(default_factory=dict)
@@ -179,6 +180,11 @@ class NNFBuilder:
         body and of a ``U``'s left side must hold on the continuous path (:meth:`held`).
         """
         s = self.substeps
+        if lo > self.horizon_steps and kind in ("F", "U"):
+            self.past_horizon.append(
+                f"{kind}[{lo},{hi}] starts {lo - self.horizon_steps} steps after the flight ends "
+                f"(horizon_steps={self.horizon_steps}): it can never be met"
+            )
         hi = min(hi, self.horizon_steps)
         if lo > hi:  # empty window: G → true, F/U → false, R → true
             return self.true() if kind in ("G", "R") else self.false()

@@ -280,6 +280,7 @@ def build_problem(
     model = mb.build(cost=cost, offset=offset)
     for a in nnf.approximations:
         asm.notes.append(a.note)
+    asm.notes.extend(dict.fromkeys(nnf.past_horizon))
     if nnf.has_equality:
         asm.notes.append(
             "the spec has an equality predicate: planned without margin (its robustness is never > 0)"

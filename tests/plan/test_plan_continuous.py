@@ -291,3 +291,13 @@ def test_finer_planning_grid_is_safe_between_its_samples(
     assert result.status == "planned" and len(result.waypoints) == 12 * substeps + 1
     _, x, y = dense_path(waypoints(result))
     assert not inside(x, y, (4.0, 4.5, 0.0, 8.0)).any()
+
+
+def test_a_window_after_the_flight_is_infeasible_and_named(
+    settings: Settings, store: Store
+) -> None:
+    result = plan_mission(
+        {"STL_formula": "F[12,20](home)"}, CHAIN, settings=settings, store=store, pictures=False
+    )
+    assert result.status == "infeasible" and not result.waypoints
+    assert any("F[12,20] starts 2 steps after the flight ends" in n for n in result.notes)
