@@ -35,6 +35,7 @@ Objectives (each with the margin ``m``; ``ε``-weighted effort breaks ties):
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Literal
@@ -43,7 +44,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from stl_preflight.errors import SpecError
-from stl_preflight.mission.model import Mission
+from stl_preflight.mission.model import Mission, Region
 from stl_preflight.plan.budget import BuildClock, estimate
 from stl_preflight.plan.budget import check as check_size
 from stl_preflight.plan.dynamics import LinearModel, discretise, reachable_box
@@ -390,8 +391,8 @@ def _obstacles(
 ) -> list[Node]:
     """Every map obstacle avoided on the continuous path while it is active.
 
-    An active window ``[a, b]`` (mission steps, clipped to the plan) is the continuous
-    interval ``[a·Δ, b·Δ]``: the planning segments ``a·s .. b·s − 1`` are held outside
+    An active window ``[a, b]`` (mission steps, :func:`_active_spans`, clipped to the plan)
+    is the continuous interval ``[a·Δ, b·Δ]``: the planning segments ``a·s .. b·s − 1`` are held outside
     (:meth:`.nnf.NNFBuilder.held`, which covers their end samples too), a one-step window
     is the sample ``a·s``. An always-active obstacle is avoided on every segment. In a
     relaxed problem (``nnf.continuous`` off) every covered sample, and nothing between.
@@ -399,8 +400,7 @@ def _obstacles(
     n_fine = k_steps * substeps
     roots: list[Node] = []
     for region, avoid in zip(mission.obstacles(), _avoid_nodes(mission, nnf), strict=True):
-        windows = mission.active_windows(region)
-        spans = [(0, k_steps)] if windows is None else list(windows)
+        spans = _active_spans(mission, region, k_steps)
         seg = np.zeros(max(n_fine, 0), dtype=bool)  # segment j → j+1 held outside
         point = np.zeros(n_fine + 1, dtype=bool)  # sample held outside
         for a, b in spans:
@@ -425,6 +425,21 @@ def _obstacles(
         enc.mark_done(avoid, np.nonzero(covered)[0].astype(np.int64))  # the spec's "!o" is implied
         roots.append(avoid)
     return roots
+
+
+def _active_spans(mission: Mission, region: Region, k_steps: int) -> list[tuple[int, int]]:
+    """Integer step windows that cover every continuous instant the obstacle is active.
+
+    ``active`` windows are given in (possibly fractional) steps: ``[⌊a⌋, ⌈b⌉]`` covers
+    ``[a, b]``. The mission rounds clock windows inward to whole steps
+    (:meth:`.Mission.active_windows`), so each is widened by one step on both sides.
+    """
+    if region.active is not None:
+        return [(math.floor(a), math.ceil(b)) for a, b in region.active]
+    windows = mission.active_windows(region)
+    if windows is None:
+        return [(0, k_steps)]
+    return [(a - 1, b + 1) for a, b in windows]
 
 
 def _avoid_nodes(mission: Mission, nnf: NNFBuilder) -> list[Node]:

@@ -301,3 +301,30 @@ def test_a_window_after_the_flight_is_infeasible_and_named(
     )
     assert result.status == "infeasible" and not result.waypoints
     assert any("F[12,20] starts 2 steps after the flight ends" in n for n in result.notes)
+
+
+def test_an_obstacle_active_from_a_fractional_step_is_avoided_from_then(
+    settings: Settings, store: Store
+) -> None:
+    # the wall closes 0.5 s into the flight (step 0.25 of 2 s steps); flying straight
+    # through it in the first step would cross it at 0.5-1.0 s, after it closed
+    mission = {
+        **WALL,
+        "start": {"x": 3.5, "y": 1.0},
+        "regions": [
+            {"name": "wall", "box": [4, 4.5, 0, 8], "role": "obstacle", "active": [[0.25, 12]]},
+            {"name": "goal", "box": [8, 9, 1, 2], "role": "goal"},
+        ],
+    }
+    result = plan_mission(
+        {"STL_formula": "F[0,12](goal)"},
+        mission,
+        settings=settings,
+        store=store,
+        time_limit_s=20,
+        pictures=False,
+    )
+    assert result.status == "planned"
+    t, x, y = dense_path(waypoints(result))
+    closed = t >= 0.25 * 2.0
+    assert not (closed & inside(x, y, (4.0, 4.5, 0.0, 8.0))).any()
