@@ -1,4 +1,4 @@
-"""Plans are safe on the continuous path the vehicle flies, and end at the horizon.
+"""Plans are safe on the continuous path the vehicle flies, and end at the horizon (planner side).
 
 Every check here evaluates the zero-order-hold path of the returned waypoints densely
 (200 points per step, in the test itself: ``p + v t`` or ``p + v t + a t²/2``) and
