@@ -22,11 +22,11 @@ from numpy.typing import NDArray
 
 from stl_preflight.mission.model import Mission
 from stl_preflight.mission.pathcheck import check_path
+from stl_preflight.plan.budget import BuildClock
 from stl_preflight.plan.problem import PlanProblem, build_problem
 from stl_preflight.plan.solve import ProgressFn, SolveReport, solve_model
 from stl_preflight.stl.ast import Formula, TimeUnit
 from stl_preflight.stl.continuous import Trajectory
-from stl_preflight.stl.robustness import formula_horizon
 
 ACCEPT_TOL = 1e-6
 Array = NDArray[np.float64]
@@ -53,18 +53,14 @@ class Attempt:
         return self.build_s + self.report.time_s
 
 
-def planning_steps(formulas: Sequence[Formula], mission: Mission, time_unit: TimeUnit) -> int:
-    """Mission steps to plan: the horizon, or longer if a formula needs more signal."""
-    need = [
-        formula_horizon(
-            f,
-            time_unit=time_unit,
-            time_step_s=mission.time_step_s,
-            horizon_steps=mission.horizon_steps,
-        )
-        for f in formulas
-    ]
-    return max([mission.horizon_steps, *need])
+def planning_steps(mission: Mission) -> int:
+    """Mission steps to plan: the horizon, which is the end of the flight.
+
+    Every temporal window is intersected with ``[0, horizon_steps]`` (:meth:`.nnf.
+    NNFBuilder.temporal`), so a requirement that could only be met later makes the MILP
+    infeasible instead of lengthening the flight: no plan has more than ``H + 1`` samples.
+    """
+    return mission.horizon_steps
 
 
 def plan_path(problem: PlanProblem, x: Array, mission: Mission) -> Trajectory:
@@ -112,11 +108,16 @@ def plan_pieces(
     threads: int = 0,
     progress: ProgressFn | None = None,
     two_phase: bool = True,
+    max_variables: int | None = None,
 ) -> Attempt:
-    """Plan "every piece holds" and verify the plan on ``check`` (see the module docstring)."""
+    """Plan "every piece holds" and verify the plan on ``check`` (see the module docstring).
+
+    Building the model counts against ``time_limit_s`` (:class:`.budget.BuildTimeout`
+    past it); ``max_variables`` refuses an oversized model before it is built.
+    """
     t0 = time.perf_counter()
     if steps is None:
-        steps = planning_steps([check, *(f for _, f in pieces)], mission, time_unit)
+        steps = planning_steps(mission)
     problem = build_problem(
         pieces,
         mission,
@@ -125,6 +126,8 @@ def plan_pieces(
         margin=margin,
         steps=steps,
         substeps=substeps,
+        max_variables=max_variables,
+        clock=BuildClock.within(time_limit_s),
     )
     build_s = time.perf_counter() - t0
     report = solve_model(
@@ -145,6 +148,41 @@ def plan_pieces(
         rho, map_rho = verify(problem, x, check, mission, time_unit)
         ok = rho >= -ACCEPT_TOL and (map_rho is None or map_rho >= -ACCEPT_TOL)
     return Attempt(problem, report, build_s, x, rho, map_rho, ok)
+
+
+def relaxed_status(
+    pieces: Sequence[tuple[str, Formula]],
+    mission: Mission,
+    *,
+    time_unit: TimeUnit,
+    margin: float,
+    steps: int,
+    time_limit_s: float,
+    threads: int = 0,
+    max_variables: int | None = None,
+) -> str:
+    """Solve the relaxed model of "every piece holds" (:func:`.problem.build_problem`).
+
+    The planner's own model is conservative (control points, inscribed polygons), so its
+    infeasibility proves nothing by itself; the relaxation contains every plan that the
+    continuous semantics accepts, so ``"infeasible"`` here is a proof (on the planning
+    grid). Returns the solve status (``infeasible``, ``optimal``/``feasible``, ``timeout``).
+    """
+    t0 = time.perf_counter()
+    problem = build_problem(
+        pieces,
+        mission,
+        time_unit=time_unit,
+        objective="min_effort",
+        margin=margin,
+        steps=steps,
+        relaxed=True,
+        max_variables=max_variables,
+        clock=BuildClock.within(time_limit_s),
+    )
+    model = problem.model.with_cost(np.zeros(problem.model.num_cols))
+    left = max(time_limit_s - (time.perf_counter() - t0), 0.05)
+    return solve_model(model, solver="highs", time_limit_s=left, threads=threads).outcome.status
 
 
 def waypoints(problem: PlanProblem, x: Array) -> list[dict[str, float]]:

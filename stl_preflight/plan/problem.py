@@ -1,21 +1,26 @@
 """Assemble one planning MILP: vehicle, bounds, map obstacles, STL pieces, objective.
 
 Variables (``N`` planning steps = mission steps × ``substeps``; step ``j`` is at
-``j·dt_s`` with ``dt_s = time_step_s / substeps``):
+``j·dt_s`` with ``dt_s = time_step_s / substeps``; ``N`` never exceeds the horizon: the
+flight ends there):
 
 * states ``x[j]`` (``j = 0..N``) bounded by the workspace and ``±max_speed``; ``x[0]``
   fixed to the start; inputs ``u[j]`` (``j = 0..N−1``) bounded by ``±max_accel``
   (double integrator) or ``±max_speed`` (single integrator: the input is the velocity);
+  with ``speed_limit``/``accel_limit: norm`` (the default) also an inscribed polygon of
+  the horizontal norm (:mod:`.limits`);
 * exact ZOH dynamics ``x[j+1] = Ad x[j] + Bd u[j]`` (:mod:`.dynamics`);
 * ``r``: the robustness variable, in every robust predicate row (``a·x + r <= b``);
   fixed to the margin for ``min_effort``/``earliest``, ``r >= margin`` maximised for
   ``max_robustness``.
 
-Map obstacles (``role: obstacle``) are avoided at every planning step they are active,
-whatever the STL says, and *between* consecutive steps too: a convex piece of the
-obstacle's complement (a face's half-plane) must hold at both ends of each segment
-``x[j] → x[j+1]``, so the straight segment between the samples misses the obstacle (a
-30 s mission step cannot jump over a wall).
+The plan is constrained on the continuous path the vehicle flies, not only at its
+samples (:mod:`.path`: each segment's Bernstein control points): the workspace box on
+every segment, map obstacles (``role: obstacle``, whatever the STL says) on every segment
+while they are active, and the state part of every ``G`` body and ``U`` left side over its
+whole interval (:meth:`.nnf.NNFBuilder.held`). ``F`` and the right side of ``U`` are met
+at a sample. ``substeps`` > 1 refines the grid (waypoints every ``dt_s``; the STL is
+still read at mission steps), which also brings the control points closer to the path.
 
 Objectives (each with the margin ``m``; ``ε``-weighted effort breaks ties):
 
@@ -30,6 +35,7 @@ Objectives (each with the margin ``m``; ``ε``-weighted effort breaks ties):
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Literal
@@ -38,11 +44,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from stl_preflight.errors import SpecError
-from stl_preflight.mission.model import Mission
+from stl_preflight.mission.model import Mission, Region
+from stl_preflight.plan.budget import BuildClock, estimate
+from stl_preflight.plan.budget import check as check_size
 from stl_preflight.plan.dynamics import LinearModel, discretise, reachable_box
 from stl_preflight.plan.encode import Encoder
+from stl_preflight.plan.limits import norm_rows
 from stl_preflight.plan.model import INF, MilpModel, ModelBuilder
 from stl_preflight.plan.nnf import NNFBuilder, Node, robustness_bound
+from stl_preflight.plan.path import segment_of, workspace_rows
 from stl_preflight.plan.rbound import robustness_bounds
 from stl_preflight.stl.ast import Formula, TimeUnit
 
@@ -122,6 +132,9 @@ def build_problem(
     switchable: bool = False,
     obstacles: bool = True,
     hull: bool = True,
+    relaxed: bool = False,
+    max_variables: int | None = None,
+    clock: BuildClock | None = None,
 ) -> PlanProblem:
     """The MILP for "all ``pieces`` hold at step 0" on ``mission``.
 
@@ -129,7 +142,14 @@ def build_problem(
     piece is implied by a column fixed to 1 (``switch_cols[id]``) that a caller can fix to
     0 to drop the piece without rebuilding (the joint check's deletion filter); ``hull``:
     encode a required disjunction of a few boxes by its convex hull (:mod:`.hull`) rather
-    than by big-M (the same plans; only the solve time differs).
+    than by big-M (the same plans; only the solve time differs); ``relaxed``: the
+    *outer* model that proves infeasibility — every requirement and obstacle at the
+    samples only, no workspace rows between them, norm bounds by circumscribed polygons —
+    whose feasible set contains every plan that the continuous semantics accepts (the
+    default, inner model's constraints imply that semantics; neither is exact);
+    ``max_variables``: refuse (:class:`.errors.BudgetError`) a model whose size
+    :func:`.budget.estimate` puts above it, before allocating anything; ``clock``: stop
+    with :class:`.budget.BuildTimeout` when building runs past its deadline.
     """
     if objective not in OBJECTIVES:
         raise SpecError(
@@ -144,6 +164,14 @@ def build_problem(
             f"substeps must be >= 1, got {substeps}", where="substeps", fix="use substeps=1 or more"
         )
     k_steps = int(steps if steps is not None else mission.horizon_steps)
+    if not 0 <= k_steps <= mission.horizon_steps:
+        raise SpecError(
+            f"cannot plan {k_steps} steps on a mission whose flight ends at step "
+            f"{mission.horizon_steps}",
+            where="steps",
+            fix=f"plan at most horizon_steps={mission.horizon_steps} steps (or raise the "
+            "mission's horizon_steps)",
+        )
     n_fine = k_steps * substeps
     ws = {"x": mission.workspace.x, "y": mission.workspace.y}
     if mission.workspace.z is not None:
@@ -152,6 +180,23 @@ def build_problem(
     asm = _Assembly()
     mb = asm.mb
     n, m = dyn.n, dyn.m
+    clock = clock or BuildClock()
+    nnf = NNFBuilder(
+        state_names=dyn.state_names,
+        time_unit=time_unit,
+        time_step_s=mission.time_step_s,
+        horizon_steps=mission.horizon_steps,
+        substeps=substeps,
+        margin=margin,
+        segment=segment_of(dyn),
+        continuous=not relaxed,
+    )
+    nodes = [(pid, nnf.convert(formula)) for pid, formula in pieces]
+    if max_variables is not None:
+        sized = [(node, 1) for _, node in nodes]
+        if obstacles:
+            sized += [(nnf.held(a), max(n_fine, 1)) for a in _avoid_nodes(mission, nnf)]
+        check_size(estimate(sized, n_fine, n, m), max_variables)
 
     # ---- states, inputs, dynamics
     lo = np.tile(dyn.state_lo, n_fine + 1)
@@ -175,26 +220,23 @@ def build_problem(
         n_fine * m, np.tile(dyn.input_lo, n_fine), np.tile(dyn.input_hi, n_fine)
     ).reshape(n_fine, m)
     _dynamics_rows(mb, dyn, x_index, u_index)
+    if not relaxed:
+        workspace_rows(mb, dyn, x_index, first=1 if outside else 0)
+    asm.notes.extend(norm_rows(mb, mission.vehicle, dyn, x_index, u_index, not relaxed))
 
     # ---- robustness variable
     r_col = int(mb.add_cols(1, margin, margin if objective != "max_robustness" else INF)[0])
 
     # ---- formulas
-    nnf = NNFBuilder(
-        state_names=dyn.state_names,
-        time_unit=time_unit,
-        time_step_s=mission.time_step_s,
-        horizon_steps=mission.horizon_steps,
-        substeps=substeps,
-        margin=margin,
-    )
+    clock.check("allocating the states")
     enc = Encoder(mb, x_index, hull=hull)
     roots: list[Node] = []
     if obstacles:
         roots.extend(_obstacles(mission, nnf, enc, k_steps, substeps))
+        clock.check("encoding the map's obstacles")
     switch_cols: dict[str, int] = {}
-    for pid, formula in pieces:
-        node = nnf.convert(formula)
+    for pid, node in nodes:
+        clock.check(f"encoding piece {pid}")
         roots.append(node)
         if switchable:
             col = int(mb.add_cols(1, 1.0, 1.0)[0])
@@ -210,7 +252,9 @@ def build_problem(
         box = (lo.reshape(n_fine + 1, n), hi.reshape(n_fine + 1, n))
         for node in roots:
             r_cap = min(r_cap, float(robustness_bounds(node, *box, step_memo)[0]))
+    clock.check("bounding the robustness")
     r_hi = enc.finalize(r_col, margin, r_cap)
+    clock.check("writing the predicate rows")
     if objective == "max_robustness":
         mb.set_upper(np.array([r_col]), r_hi)
 
@@ -233,9 +277,11 @@ def build_problem(
     cost = np.zeros(mb.num_cols)
     for cols, vals in cost_parts:
         cost[cols] += vals
+    clock.check("adding the objective")
     model = mb.build(cost=cost, offset=offset)
     for a in nnf.approximations:
         asm.notes.append(a.note)
+    asm.notes.extend(dict.fromkeys(nnf.past_horizon))
     if nnf.has_equality:
         asm.notes.append(
             "the spec has an equality predicate: planned without margin (its robustness is never > 0)"
@@ -340,46 +386,73 @@ def _completion(mb: ModelBuilder, enc: Encoder, n_fine: int) -> IntArray:
     return d
 
 
-def _segment(nnf: NNFBuilder, node: Node) -> Node:
-    """Each convex piece of a state formula must hold at ``j`` and ``j + 1``."""
-    if node.kind == "lin":
-        return nnf._node("G", args=(node,), lo=0, hi=1, step=1)
-    if node.kind == "and":
-        return nnf.conj([_segment(nnf, c) for c in node.args])
-    if node.kind == "or":
-        return nnf.disj([_segment(nnf, c) for c in node.args])
-    return node
-
-
 def _obstacles(
     mission: Mission, nnf: NNFBuilder, enc: Encoder, k_steps: int, substeps: int
 ) -> list[Node]:
+    """Every map obstacle avoided on the continuous path while it is active.
+
+    An active window ``[a, b]`` (mission steps, :func:`_active_spans`, clipped to the plan)
+    is the continuous interval ``[a·Δ, b·Δ]``: the planning segments ``a·s .. b·s − 1`` are held outside
+    (:meth:`.nnf.NNFBuilder.held`, which covers their end samples too), a one-step window
+    is the sample ``a·s``. An always-active obstacle is avoided on every segment. In a
+    relaxed problem (``nnf.continuous`` off) every covered sample, and nothing between.
+    """
+    n_fine = k_steps * substeps
+    roots: list[Node] = []
+    for region, avoid in zip(mission.obstacles(), _avoid_nodes(mission, nnf), strict=True):
+        spans = _active_spans(mission, region, k_steps)
+        seg = np.zeros(max(n_fine, 0), dtype=bool)  # segment j → j+1 held outside
+        point = np.zeros(n_fine + 1, dtype=bool)  # sample held outside
+        for a, b in spans:
+            lo, hi = max(a, 0), min(b, k_steps)
+            if lo > hi:
+                continue
+            if lo == hi:
+                point[lo * substeps] = True
+            else:
+                seg[lo * substeps : hi * substeps] = True
+        ends = _segment_ends(seg, n_fine)
+        covered = ends | point
+        if not covered.any():
+            continue
+        samples = covered  # a relaxation: avoided at the samples only
+        if nnf.continuous:
+            ts = np.nonzero(seg)[0].astype(np.int64)
+            enc.enc(nnf.held(avoid), ts, np.full(ts.size, -1, dtype=np.int64))
+            samples = point & ~ends
+        tp = np.nonzero(samples)[0].astype(np.int64)
+        enc.enc(avoid, tp, np.full(tp.size, -1, dtype=np.int64))
+        enc.mark_done(avoid, np.nonzero(covered)[0].astype(np.int64))  # the spec's "!o" is implied
+        roots.append(avoid)
+    return roots
+
+
+def _active_spans(mission: Mission, region: Region, k_steps: int) -> list[tuple[int, int]]:
+    """Integer step windows that cover every continuous instant the obstacle is active.
+
+    ``active`` windows are given in (possibly fractional) steps: ``[⌊a⌋, ⌈b⌉]`` covers
+    ``[a, b]``. The mission rounds clock windows inward to whole steps
+    (:meth:`.Mission.active_windows`), so each is widened by one step on both sides.
+    """
+    if region.active is not None:
+        return [(math.floor(a), math.ceil(b)) for a, b in region.active]
+    windows = mission.active_windows(region)
+    if windows is None:
+        return [(0, k_steps)]
+    return [(a - 1, b + 1) for a, b in windows]
+
+
+def _avoid_nodes(mission: Mission, nnf: NNFBuilder) -> list[Node]:
+    """ "Outside the obstacle" for every map obstacle, in ``mission.obstacles()`` order."""
     from stl_preflight.mission.geometry import region_formula
     from stl_preflight.stl.ast import Not
 
-    n_fine = k_steps * substeps
-    roots: list[Node] = []
-    for region in mission.obstacles():
-        windows = mission.active_windows(region)
-        if windows is None:
-            active = np.ones(n_fine + 1, dtype=bool)
-        else:
-            mission_active = np.zeros(k_steps + 1, dtype=bool)
-            for a, b in windows:
-                lo, hi = max(a, 0), min(b, k_steps)
-                if lo <= hi:
-                    mission_active[lo : hi + 1] = True
-            j = np.arange(n_fine + 1)
-            active = (
-                mission_active[j // substeps]
-                | mission_active[np.minimum(-(-j // substeps), k_steps)]
-            )
-        if not active.any():
-            continue
-        avoid = nnf.convert(Not(region_formula(region, mission.state_vars)))
-        seg = _segment(nnf, avoid)
-        ts = np.nonzero(active)[0].astype(np.int64)
-        enc.enc(seg, ts, np.full(ts.size, -1, dtype=np.int64))
-        enc.mark_done(avoid, ts)  # the spec's own "!obstacle" at these steps is implied
-        roots.append(avoid)
-    return roots
+    return [nnf.convert(Not(region_formula(r, mission.state_vars))) for r in mission.obstacles()]
+
+
+def _segment_ends(seg: NDArray[np.bool_], n_fine: int) -> NDArray[np.bool_]:
+    """Samples ``0..n_fine`` that are an end of a segment flagged in ``seg``."""
+    out = np.zeros(n_fine + 1, dtype=bool)
+    out[:-1] |= seg
+    out[1:] |= seg
+    return out
