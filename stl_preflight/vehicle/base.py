@@ -30,6 +30,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any, Protocol
 
+from stl_preflight import jsonsafe
 from stl_preflight.errors import VehicleError
 from stl_preflight.mission.model import Mission
 from stl_preflight.stl.continuous import Trajectory
@@ -198,6 +199,8 @@ class FlightPlan:
             )
 
         def number(value: object, what: str) -> float:
+            if isinstance(value, str) and value in jsonsafe.TOKENS:  # the store's spelling
+                raise refuse(f"{what} is {value}, not a finite number")
             if isinstance(value, bool) or not isinstance(value, int | float):
                 raise refuse(f"{what} is {value!r}, not a number")
             if not math.isfinite(value):
@@ -253,6 +256,8 @@ class FlightPlan:
         if isinstance(level, bool) or not isinstance(level, int):
             raise refuse(f"level is {level!r}, not an integer")
         rho = record.get("robustness")
+        if rho in ("Infinity", "-Infinity"):  # a vacuous G or an unmeetable F (jsonsafe)
+            rho = float(rho)
         if rho is not None and (
             isinstance(rho, bool) or not isinstance(rho, int | float) or math.isnan(rho)
         ):
