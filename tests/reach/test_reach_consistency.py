@@ -43,14 +43,6 @@ def per_axis() -> Mission:
     return open_field(limit="per_axis")
 
 
-# The planner on this branch still bounds speed per axis and plans past the horizon (its
-# side of issue 10 is the verify-path branch): there these two cases are real
-# disagreements. strict: once the planner has the norm bound and the horizon rule they pass,
-# and the marks must go (at merge).
-PLANNER_PENDING = pytest.mark.xfail(
-    strict=True, reason="needs the planner's norm speed bound / horizon rule (verify-path branch)"
-)
-
 CASES = [
     pytest.param("norm-too-soon", "infeasible", open_field, "F[0,2] goal", id="norm-too-soon"),
     pytest.param("norm-in-time", "feasible", open_field, "F[0,8] goal", id="norm-in-time"),
@@ -64,14 +56,8 @@ CASES = [
     pytest.param("early-wall", "infeasible", lambda: open_field(regions=(EARLY_WALL,)), "F[0,9] goal", id="early-wall"),
     pytest.param("early-wall-late", "feasible", lambda: open_field(regions=(EARLY_WALL,)), "F[0,20] goal", id="early-wall-late"),
     pytest.param("diagonal-per-axis", "feasible|marginal", lambda: diagonal("per_axis"), "F[0,10] goal", id="diagonal-per-axis"),
-    pytest.param(
-        "diagonal-norm", "infeasible", lambda: diagonal("norm"), "F[0,10] goal", marks=PLANNER_PENDING,
-        id="diagonal-norm",
-    ),
-    pytest.param(
-        "past-the-horizon", "infeasible", lambda: open_field(horizon=3), "F[0,30] goal",
-        marks=PLANNER_PENDING, id="past-the-horizon",
-    ),
+    pytest.param("diagonal-norm", "infeasible", lambda: diagonal("norm"), "F[0,10] goal", id="diagonal-norm"),
+    pytest.param("past-the-horizon", "infeasible", lambda: open_field(horizon=3), "F[0,30] goal", id="past-the-horizon"),
 ]  # fmt: skip
 
 
