@@ -1,47 +1,54 @@
 """The MCP server: tools, resources and prompts wired onto ``MCPServer``. No logic here.
 
-Every tool handler validates its arguments (the SDK, from the annotated parameters),
-runs the synchronous core function from ``stl_preflight.tools`` in a worker thread, and
-turns ``PreflightError`` (and pydantic ``ValidationError``) into ``ToolError`` so the
-model reads the message and the fix; any other exception is a bug and reaches the client
-only as "Error executing tool …". Heavy modules (JAX for reachability, the MILP stack) are
-imported inside the handlers, so the server starts fast. Results are pydantic models
-(``structuredContent`` + ``outputSchema``); a result with ``pictures`` also carries each
-PNG as image content.
+Every tool is defined once, with the SDK's ``@server.tool`` decorator: its annotated
+parameters are the input schema (booleans strict: ``"yes"`` or ``1`` is refused), its return
+annotation ``Annotated[CallToolResult, Model]`` the output schema. A handler runs the
+synchronous core function from ``stl_preflight.tools`` on a bounded worker pool
+(``server/workers.py``: heavy calls queue, light ones and ``tools/list`` keep answering, a
+cancelled call stops at its next progress report), importing the core inside the job so
+JAX and the MILP stack load on first use, off the event loop. ``PreflightError`` becomes a
+``ToolError`` with the message and the fix; argument errors are rewritten in the same
+what/fix form (``server/arguments.py``); recursion, memory and overflow failures of hostile
+input get a message too. Anything else is a bug and reaches the client only as "Error
+executing tool …".
+
+``execute_on_drone`` asks the person through the client's dialog whenever the client can
+show one, whatever ``confirm`` says (``server/confirm.py``), and a link that may be a real
+vehicle also needs a one-time approval (``vehicle/approval.py``). ``read_only=True``
+(``serve --read-only``) registers no flight tool at all.
 """
 
-import logging
+import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from functools import partial
-from importlib import import_module
-from importlib.util import find_spec
 from typing import Annotated, Any, Literal, TypeVar
 
-import anyio
-import anyio.from_thread
-import anyio.to_thread
+from mcp.server.elicitation import ElicitationResult
 from mcp.server.mcpserver import Context, MCPServer
-from mcp.server.mcpserver.exceptions import ToolError
-from mcp.shared.exceptions import MCPError
-from mcp_types import CallToolResult, ToolAnnotations
-from pydantic import BaseModel, Field, ValidationError
+from mcp.server.mcpserver.exceptions import ToolError, UnexpectedToolError
+from mcp.server.mcpserver.resolve import Elicit, Resolve
+from mcp_types import CallToolResult, InputRequiredResult, ToolAnnotations
+from pydantic import Field, ValidationError
 
 from stl_preflight import __version__
 from stl_preflight.config import Settings
 from stl_preflight.errors import PreflightError
+from stl_preflight.reach.report import FeasibilityReport
+from stl_preflight.server import confirm as confirmation
+from stl_preflight.server.arguments import argument_error, excerpt, input_error
 from stl_preflight.server.prompt_handlers import register_prompts
 from stl_preflight.server.resources import register_resources
 from stl_preflight.server.results import report_lead, tool_result, trim_plan, trim_report
+from stl_preflight.server.workers import CallCancelled, WorkerPool, progress_bridge
 from stl_preflight.store import Store
 from stl_preflight.tools.common import Level, MissionRef, SpecInput
 from stl_preflight.tools.decompose import DecomposeResult
 from stl_preflight.tools.missions import MissionDescription, MissionList
-
-log = logging.getLogger("stl_preflight.server")
+from stl_preflight.tools.planning import PlanResult
+from stl_preflight.vehicle import approval as approvals
+from stl_preflight.vehicle.models import FlightProposal, FlightReport
 
 T = TypeVar("T")
-ProgressFn = Callable[[float, float | None, str], None]
 
 INSTRUCTIONS = """\
 stl-preflight checks a drone mission written in Signal Temporal Logic (STL) before it is
@@ -63,6 +70,11 @@ flights are resources: report://{report_id}, plan://{plan_id}, flight://{flight_
 """
 
 
+READ_ONLY_INSTRUCTIONS = INSTRUCTIONS.split("5. execute_on_drone")[0] + (
+    "This server is read-only: it checks and plans, and flies nothing (no flight tools).\n"
+)
+
+
 def read_only(title: str) -> ToolAnnotations:
     """Annotations of a tool that changes nothing the client can see (caches aside)."""
     return ToolAnnotations(
@@ -70,98 +82,129 @@ def read_only(title: str) -> ToolAnnotations:
     )
 
 
+StrictFlag = Annotated[bool, Field(strict=True)]
+
 # --------------------------------------------------------------------------- helpers
 
 
 @contextmanager
 def tool_errors() -> Iterator[None]:
-    """Anticipated failures → ``ToolError`` with the actionable text; nothing else is caught."""
+    """Anticipated failures → ``ToolError`` with the actionable text; nothing else is caught.
+
+    Recursion, memory and overflow errors are what hostile input (deep nesting, huge
+    numbers) does to a recursive, numeric core: they are named for what they are, with a fix.
+    """
     try:
         yield
     except PreflightError as exc:
         raise ToolError(str(exc)) from exc
     except ValidationError as exc:
-        raise ToolError(f"invalid input: {exc}") from exc
+        raise ToolError(str(input_error(exc))) from exc
+    except RecursionError as exc:
+        raise ToolError(
+            str(
+                PreflightError(
+                    "the input is nested too deeply for this server",
+                    fix="write the formula or mission with less nesting (split it into "
+                    "atomic_predicates, flatten repeated operators)",
+                    code="too_deep",
+                )
+            )
+        ) from exc
+    except MemoryError as exc:
+        raise ToolError(
+            str(
+                PreflightError(
+                    "the input needs more memory than this server has",
+                    fix="make the spec or mission smaller (fewer regions, a shorter horizon, "
+                    "fewer repeated sub-formulas)",
+                    code="too_large",
+                )
+            )
+        ) from exc
+    except OverflowError as exc:
+        raise ToolError(
+            str(
+                PreflightError(
+                    f"a number in the input is too large to compute with ({excerpt(str(exc))})",
+                    fix="use numbers of ordinary size (metres, seconds, steps)",
+                    code="overflow",
+                )
+            )
+        ) from exc
 
 
-def progress_bridge(ctx: Context) -> ProgressFn:
-    """A ``ProgressFn`` for a worker thread that forwards to the client's progress token."""
+class Core:
+    """Runs core functions on the server's two bounded worker pools (see ``workers.py``)."""
 
-    def report(progress: float, total: float | None, message: str) -> None:
-        anyio.from_thread.run(ctx.report_progress, progress, total, message)
+    def __init__(self, settings: Settings) -> None:
+        self.heavy = WorkerPool("stl-preflight-heavy", settings.server_workers)
+        self.light = WorkerPool("stl-preflight-light", settings.server_light_workers)
 
-    return report
+    async def run(
+        self,
+        fn: Callable[..., T],
+        /,
+        *args: Any,
+        heavy: bool = True,
+        ctx: Context | None = None,
+        **kwargs: Any,
+    ) -> T:
+        """``fn(*args, **kwargs)`` on a pool thread, ``progress=`` forwarded to ``ctx``'s client."""
+        cancelled = threading.Event()
+        if ctx is not None:
+            kwargs["progress"] = progress_bridge(ctx.report_progress, cancelled)
 
+        def job(cancel: threading.Event) -> T:
+            return fn(*args, **kwargs)
 
-async def run_sync(fn: Callable[..., T], /, *args: Any, **kwargs: Any) -> T:
-    """``fn(*args, **kwargs)`` in a worker thread, with core errors turned into ``ToolError``."""
-    with tool_errors():
-        return await anyio.to_thread.run_sync(partial(fn, *args, **kwargs))
-
-
-def _available(module: str) -> bool:
-    """Whether ``module`` is part of this build (found without importing it)."""
-    try:
-        return find_spec(module) is not None
-    except ModuleNotFoundError:
-        return False
-
-
-def _model(module: str, name: str) -> type[BaseModel] | None:
-    """The result model ``module.name`` (a light module: no solver imports), or None if absent."""
-    if not _available(module):
-        log.warning("%s is not available in this build", module)
-        return None
-    model = getattr(import_module(module), name)
-    if not (isinstance(model, type) and issubclass(model, BaseModel)):
-        raise TypeError(f"{module}.{name} is not a pydantic model")
-    return model
+        pool = self.heavy if heavy else self.light
+        with tool_errors():
+            try:
+                return await pool.run(job, cancelled)
+            except CallCancelled as exc:  # a progress report after the client left
+                raise ToolError("the call was cancelled") from exc
 
 
-def _core(module: str, name: str, tool: str) -> Callable[..., Any]:
-    """The core function ``module.name``, imported on first use (in the worker thread)."""
-    if not _available(module):
-        raise _unavailable(tool)
-    fn: Callable[..., Any] = getattr(import_module(module), name)
-    return fn
+class PreflightServer(MCPServer):
+    """``MCPServer`` whose tool-call failures all read as what went wrong and how to fix it."""
 
-
-async def run_core(module: str, name: str, tool: str, /, *args: Any, **kwargs: Any) -> Any:
-    """Import ``module.name`` and call it in a worker thread (imports of JAX etc. included)."""
-
-    def call() -> Any:
-        return _core(module, name, tool)(*args, **kwargs)
-
-    return await run_sync(call)
-
-
-def _result_annotation(model: type[BaseModel] | None) -> Any:
-    """``Annotated[CallToolResult, model]``: the outputSchema comes from the model."""
-    return CallToolResult if model is None else Annotated[CallToolResult, model]
-
-
-def _unavailable(tool: str) -> ToolError:
-    return ToolError(
-        f"{tool} is not available in this build of stl-preflight {__version__}; "
-        "use decompose_stl, describe_mission and list_missions"
-    )
-
-
-class ConfirmFlight(BaseModel):
-    """The confirmation asked of the person before a flight."""
-
-    fly: bool = Field(description="Fly this plan now?")
-
-
-def _can_elicit(ctx: Context) -> bool:
-    caps = ctx.client_capabilities
-    return caps is not None and caps.elicitation is not None
+    async def call_tool(
+        self, name: str, arguments: dict[str, Any], context: Context | None = None
+    ) -> CallToolResult | InputRequiredResult:
+        try:
+            return await super().call_tool(name, arguments, context)
+        except UnexpectedToolError:
+            raise
+        except ToolError as exc:
+            cause = exc.__cause__
+            tool = self._tool_manager.get_tool(name)
+            if tool is None:
+                raise ToolError(
+                    str(
+                        PreflightError(
+                            f"there is no tool {excerpt(name)} on this server",
+                            fix="call one of: "
+                            + ", ".join(t.name for t in self._tool_manager.list_tools()),
+                            code="unknown_tool",
+                        )
+                    )
+                ) from exc
+            if isinstance(cause, ValidationError):
+                raise ToolError(str(argument_error(name, cause, tool.parameters))) from cause
+            if isinstance(cause, ToolError) and str(cause).startswith("Resolver "):
+                # The SDK refused a 2026-07-28 client's answer to the confirmation form.
+                plan_id = arguments.get("plan_id") if isinstance(arguments, dict) else None
+                raise ToolError(
+                    str(confirmation.wrong_shape(plan_id if isinstance(plan_id, str) else None))
+                ) from cause
+            raise
 
 
 # --------------------------------------------------------------------------- tools
 
 
-def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None:
+def _register_tools(server: MCPServer, core: Core, settings: Settings, store: Store) -> None:
     @server.tool(
         annotations=read_only("Decompose STL"),
         description=(
@@ -185,9 +228,9 @@ def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None
             ),
         ] = None,
     ) -> DecomposeResult:
-        from stl_preflight.tools.decompose import decompose_stl as core
+        from stl_preflight.tools.decompose import decompose_stl as decompose
 
-        return await run_sync(core, spec, level, mission)
+        return await core.run(decompose, spec, level, mission)
 
     @server.tool(
         annotations=read_only("List missions"),
@@ -198,9 +241,9 @@ def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None
         ),
     )
     async def list_missions() -> MissionList:
-        from stl_preflight.tools.missions import list_missions as core
+        from stl_preflight.tools.missions import list_missions as listing
 
-        return await run_sync(core)
+        return await core.run(listing, heavy=False)
 
     @server.tool(
         annotations=read_only("Describe mission"),
@@ -214,24 +257,25 @@ def _register_tools(server: MCPServer, settings: Settings, store: Store) -> None
     async def describe_mission(
         mission: MissionRef,
     ) -> Annotated[CallToolResult, MissionDescription]:
-        from stl_preflight.tools.missions import describe_mission as core
+        from stl_preflight.tools.missions import describe_mission as describe
 
-        result = await run_sync(core, mission, settings=settings)
+        result = await core.run(describe, mission, heavy=False, settings=settings)
         return tool_result(result, lead=result.summary)
 
-    _register_pipeline_tools(server, settings, store)
-
-
-def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store) -> None:
-    # Result models come from light modules; the core functions (JAX, HiGHS, vehicle links)
-    # are imported on the first call, in the worker thread, so the server starts fast.
-    feasibility = "stl_preflight.tools.feasibility"
-    planning = "stl_preflight.tools.planning"
-    execute = "stl_preflight.tools.execute"
-    report_model = _model("stl_preflight.reach.report", "FeasibilityReport")
-    plan_model = _model(planning, "PlanResult")
-    flight_model = _model("stl_preflight.vehicle.models", "FlightReport")
-
+    @server.tool(
+        annotations=read_only("Check feasibility"),
+        description=(
+            "Call after decompose_stl succeeded and before plan_mission. Checks with Hamilton-Jacobi "
+            "reachability whether the vehicle can satisfy each subformula (IDs as in decompose_stl) "
+            "from its start. verdict: infeasible (infeasible_ids lists the pieces that cannot be done; "
+            "each has a reason sentence, the blocking regions and the earliest feasible deadline), "
+            "marginal (numerically undecided), pieces_feasible (every piece can be done on its own: "
+            "plan next) or feasible (a verified plan witnesses the whole spec). On infeasible, explain "
+            "it to the person by ID and reason in terms of the map (the explain_infeasibility prompt "
+            "takes the report_id) and suggest a change; never plan an infeasible spec. The report is "
+            "stored as report://{report_id}; detail=true returns grid values and timings too."
+        ),
+    )
     async def check_feasibility(
         ctx: Context,
         spec: SpecInput,
@@ -249,44 +293,43 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             ),
         ] = "infeasible",
         detail: Annotated[
-            bool,
+            StrictFlag,
             Field(
                 description="false (default): a compact report (verdicts, IDs, reasons, warnings); true: also grid values, tolerances, timings, info lint"
             ),
         ] = False,
-    ) -> Any:
-        report = await run_core(
-            feasibility,
-            "check_feasibility",
-            "check_feasibility",
+    ) -> Annotated[CallToolResult, FeasibilityReport]:
+        from stl_preflight.tools.feasibility import check_feasibility as check
+
+        report = await core.run(
+            check,
             spec,
             mission,
             level,
             start,
+            ctx=ctx,
             settings=settings,
             store=store,
-            progress=progress_bridge(ctx),
             pictures=pictures,
         )
         return tool_result(report, lead=report_lead(report), trim=trim_report, detail=detail)
 
-    check_feasibility.__annotations__["return"] = _result_annotation(report_model)
-    server.add_tool(
-        check_feasibility,
-        annotations=read_only("Check feasibility"),
+    @server.tool(
+        annotations=ToolAnnotations(
+            title="Plan mission",
+            read_only_hint=False,
+            destructive_hint=False,
+            idempotent_hint=False,
+            open_world_hint=False,
+        ),
         description=(
-            "Call after decompose_stl succeeded and before plan_mission. Checks with Hamilton-Jacobi "
-            "reachability whether the vehicle can satisfy each subformula (IDs as in decompose_stl) "
-            "from its start. verdict: infeasible (infeasible_ids lists the pieces that cannot be done; "
-            "each has a reason sentence, the blocking regions and the earliest feasible deadline), "
-            "marginal (numerically undecided), pieces_feasible (every piece can be done on its own: "
-            "plan next) or feasible (a verified plan witnesses the whole spec). On infeasible, explain "
-            "it to the person by ID and reason in terms of the map (the explain_infeasibility prompt "
-            "takes the report_id) and suggest a change; never plan an infeasible spec. The report is "
-            "stored as report://{report_id}; detail=true returns grid values and timings too."
+            "Call when check_feasibility said feasible or pieces_feasible. Plans a trajectory that "
+            "satisfies the spec (MILP, HiGHS by default) and re-checks it with the robustness monitor "
+            "on the ORIGINAL spec; only a plan that passes gets a plan_id (stored as plan://{plan_id}; "
+            "pass it to execute_on_drone). status infeasible or timeout: no plan (run "
+            "check_feasibility, or raise time_limit_s). The waypoints are left out unless detail=true."
         ),
     )
-
     async def plan_mission(
         ctx: Context,
         spec: SpecInput,
@@ -306,101 +349,54 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             Field(description="auto (Gurobi with a full licence, else HiGHS), highs or gurobi"),
         ] = "auto",
         compare_original: Annotated[
-            bool,
+            StrictFlag,
             Field(
                 description="also plan the original (undecomposed) spec and draw both trajectories"
             ),
         ] = False,
         detail: Annotated[
-            bool,
+            StrictFlag,
             Field(
                 description="false (default): the waypoints are left out (plan://{plan_id} has them); true: include them"
             ),
         ] = False,
-    ) -> Any:
-        result = await run_core(
-            planning,
-            "plan_mission",
-            "plan_mission",
+    ) -> Annotated[CallToolResult, PlanResult]:
+        from stl_preflight.tools.planning import plan_mission as plan
+
+        result = await core.run(
+            plan,
             spec,
             mission,
             level,
             objective,
             time_limit_s,
             solver,
+            ctx=ctx,
             settings=settings,
             store=store,
-            progress=progress_bridge(ctx),
             compare_original=compare_original,
         )
         return tool_result(result, lead=result.message, trim=trim_plan, detail=detail)
 
-    plan_mission.__annotations__["return"] = _result_annotation(plan_model)
-    server.add_tool(
-        plan_mission,
-        annotations=ToolAnnotations(
-            title="Plan mission",
-            read_only_hint=False,
-            destructive_hint=False,
-            idempotent_hint=False,
-            open_world_hint=False,
-        ),
-        description=(
-            "Call when check_feasibility said feasible or pieces_feasible. Plans a trajectory that "
-            "satisfies the spec (MILP, HiGHS by default) and re-checks it with the robustness monitor "
-            "on the ORIGINAL spec; only a plan that passes gets a plan_id (stored as plan://{plan_id}; "
-            "pass it to execute_on_drone). status infeasible or timeout: no plan (run "
-            "check_feasibility, or raise time_limit_s). The waypoints are left out unless detail=true."
-        ),
-    )
 
-    async def execute_on_drone(
-        ctx: Context,
-        plan_id: Annotated[str, Field(description="a plan_id returned by plan_mission")],
-        backend: Annotated[
-            str, Field(description="sim (default, built-in simulator), crazyflie or mavlink")
-        ] = "sim",
-        uri: Annotated[
-            str | None,
-            Field(
-                description="vehicle link, e.g. radio://0/80/2M/E7E7E7E7E7 or udp:127.0.0.1:14550"
-            ),
-        ] = None,
-        confirm: Annotated[
-            bool,
-            Field(
-                description="true only after the person agreed to this flight (clients with a "
-                "confirmation dialog ask the person themselves)"
-            ),
-        ] = False,
-        wait: Annotated[
-            bool,
-            Field(
-                description="true (default): wait for the landing with progress, up to the server's "
-                "limit, and return the post-flight check; false: return the flight_id at once"
-            ),
-        ] = True,
-    ) -> Any:
-        if not confirm and _can_elicit(ctx):
-            confirm = await _elicit_confirmation(ctx, plan_id, backend, uri, settings, store)
-        result = await run_core(
-            execute,
-            "execute_on_drone",
-            "execute_on_drone",
-            plan_id,
-            backend,
-            uri,
-            confirm,
-            wait=wait,
-            settings=settings,
-            store=store,
-            progress=progress_bridge(ctx),
+def _register_flight_tools(server: MCPServer, core: Core, settings: Settings, store: Store) -> None:
+    async def ask_person(
+        ctx: Context, plan_id: str, backend: str, uri: str | None
+    ) -> Elicit[confirmation.ConfirmFlight] | confirmation.Decision:
+        """The confirmation resolver: gates first, then the dialog in the session's era."""
+        from stl_preflight.tools.execute import check_flight_gates
+
+        proposal: FlightProposal = await core.run(
+            check_flight_gates, plan_id, backend, uri, heavy=False, settings=settings, store=store
         )
-        return tool_result(result, lead=result.message)
+        if not confirmation.can_ask(ctx):
+            return confirmation.Decision(outcome="no_dialog")
+        message = confirmation.question(proposal.summary)
+        if confirmation.is_modern(ctx):
+            return Elicit(message, confirmation.ConfirmFlight)
+        return await confirmation.push(ctx, message, settings.confirm_timeout_s)
 
-    execute_on_drone.__annotations__["return"] = _result_annotation(flight_model)
-    server.add_tool(
-        execute_on_drone,
+    @server.tool(
         annotations=ToolAnnotations(
             title="Execute on drone",
             read_only_hint=False,
@@ -412,24 +408,80 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             "Call only after the person agreed to fly this plan_id (from plan_mission). Flies it on sim "
             "(default, the built-in simulator), a Crazyflie or a PX4/ArduPilot vehicle. Gates, in order: "
             "the plan exists and was verified, it stays in the geofence and speed limits, the person "
-            "confirmed (a dialog where the client supports it, else confirm=true), real vehicles only if "
-            "the server allows them, preflight passes. Returns a flight_id (flight://{flight_id}); after "
-            "landing, the flown trajectory is checked against the spec (robustness, violated_ids = the "
-            "subformula IDs the flight violated)."
+            "confirmed (a dialog where the client supports it, always; else confirm=true), a link that "
+            "may be a real vehicle needs the server's --allow-real-vehicle and the person's one-time "
+            "approval (the dialog, or a code the server shows the person), preflight passes. Returns a "
+            "flight_id (flight://{flight_id}); after landing, the flown trajectory is checked against "
+            "the spec (robustness, violated_ids = the subformula IDs the flight violated)."
         ),
     )
+    async def execute_on_drone(
+        ctx: Context,
+        answer: Annotated[ElicitationResult[confirmation.ConfirmFlight], Resolve(ask_person)],
+        plan_id: Annotated[str, Field(description="a plan_id returned by plan_mission")],
+        backend: Annotated[
+            str, Field(description="sim (default, built-in simulator), crazyflie or mavlink")
+        ] = "sim",
+        uri: Annotated[
+            str | None,
+            Field(
+                description="vehicle link, e.g. radio://0/80/2M/E7E7E7E7E7 or udp:127.0.0.1:14550"
+            ),
+        ] = None,
+        confirm: Annotated[
+            StrictFlag,
+            Field(
+                description="true only after the person agreed to this flight; used only by clients "
+                "that cannot show a confirmation dialog (the others always show it)"
+            ),
+        ] = False,
+        wait: Annotated[
+            StrictFlag,
+            Field(
+                description="true (default): wait for the landing with progress, up to the server's "
+                "limit, and return the post-flight check; false: return the flight_id at once"
+            ),
+        ] = True,
+        approval: Annotated[
+            str | None,
+            Field(
+                description="the one-time approval code the PERSON typed, for a link that may be a "
+                "real vehicle on a client without a confirmation dialog (the server shows the code "
+                "only to the person; never invent one)",
+                max_length=64,
+            ),
+        ] = None,
+    ) -> Annotated[CallToolResult, FlightReport]:
+        from stl_preflight.tools.execute import execute_on_drone as execute
 
-    async def flight_status(
-        flight_id: Annotated[str, Field(description="a flight_id returned by execute_on_drone")],
-    ) -> Any:
-        report = await run_core(
-            execute, "flight_status", "flight_status", flight_id, settings=settings, store=store
+        decision = confirmation.decision_of(answer)
+        if decision.outcome == "no_dialog":
+            confirmed, code = confirm, approval
+        elif decision.outcome == "yes":
+            # The dialog's yes is the person's approval: minted here, never shown to the model.
+            confirmed = True
+            code = (
+                approvals.issue(settings, plan_id, backend, uri, announce=False)
+                if approvals.needed(backend, settings)
+                else None
+            )
+        else:
+            raise ToolError(str(confirmation.refusal(decision, plan_id)))
+        result = await core.run(
+            execute,
+            plan_id,
+            backend,
+            uri,
+            confirmed,
+            ctx=ctx,
+            wait=wait,
+            approval=code,
+            settings=settings,
+            store=store,
         )
-        return tool_result(report, lead=report.message)
+        return tool_result(result, lead=result.message)
 
-    flight_status.__annotations__["return"] = _result_annotation(flight_model)
-    server.add_tool(
-        flight_status,
+    @server.tool(
         annotations=ToolAnnotations(
             title="Flight status", read_only_hint=True, idempotent_hint=True, open_world_hint=False
         ),
@@ -438,18 +490,15 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             "aborted, failed) and, once landed, the post-flight check."
         ),
     )
-
-    async def abort_flight(
+    async def flight_status(
         flight_id: Annotated[str, Field(description="a flight_id returned by execute_on_drone")],
-    ) -> Any:
-        report = await run_core(
-            execute, "abort_flight", "abort_flight", flight_id, settings=settings, store=store
-        )
+    ) -> Annotated[CallToolResult, FlightReport]:
+        from stl_preflight.tools.execute import flight_status as status
+
+        report = await core.run(status, flight_id, heavy=False, settings=settings, store=store)
         return tool_result(report, lead=report.message)
 
-    abort_flight.__annotations__["return"] = _result_annotation(flight_model)
-    server.add_tool(
-        abort_flight,
+    @server.tool(
         annotations=ToolAnnotations(
             title="Abort flight",
             read_only_hint=False,
@@ -462,73 +511,34 @@ def _register_pipeline_tools(server: MCPServer, settings: Settings, store: Store
             "flight_id holds and lands (or stops its motors if not airborne yet)."
         ),
     )
+    async def abort_flight(
+        flight_id: Annotated[str, Field(description="a flight_id returned by execute_on_drone")],
+    ) -> Annotated[CallToolResult, FlightReport]:
+        from stl_preflight.tools.execute import abort_flight as abort
 
-
-async def _elicit_confirmation(
-    ctx: Context, plan_id: str, backend: str, uri: str | None, settings: Settings, store: Store
-) -> bool:
-    """Ask the person (MCP elicitation) to confirm the flight; True only on an explicit yes.
-
-    The gates that do not need the person run first (``check_flight_gates``), so nobody is
-    asked to confirm a flight that would be refused anyway. A client that fails the
-    elicitation request leaves ``confirm`` false, and the execute gate refuses with its
-    usual explanation.
-    """
-    gates = await run_core(
-        "stl_preflight.tools.execute",
-        "check_flight_gates",
-        "execute_on_drone",
-        plan_id,
-        backend,
-        uri,
-        settings=settings,
-        store=store,
-    )
-    summary = str(getattr(gates, "summary", f"Fly plan {plan_id} on backend {backend}?"))
-    try:
-        answer = await ctx.elicit(summary + "\n\nFly this plan now?", ConfirmFlight)
-    except MCPError as exc:
-        log.info("elicitation failed (%s); the flight needs confirm=true", exc)
-        return False
-    if answer.action == "accept" and answer.data.fly:
-        return True
-    raise ToolError(
-        f"The person did not confirm the flight of plan {plan_id} ({answer.action}); nothing moved. "
-        "Ask the person; call execute_on_drone again only when they agree."
-    )
+        report = await core.run(abort, flight_id, heavy=False, settings=settings, store=store)
+        return tool_result(report, lead=report.message)
 
 
 # --------------------------------------------------------------------------- entry
 
 
-def build_server(settings: Settings | None = None) -> MCPServer:
-    """The stl-preflight MCP server over ``settings`` (data folder, budgets, vehicle policy)."""
+def build_server(settings: Settings | None = None, *, read_only: bool = False) -> MCPServer:
+    """The stl-preflight MCP server over ``settings``; ``read_only``: no flight tools at all."""
     settings = settings or Settings()
     store = Store(settings.db_path)
-    server: MCPServer = MCPServer(
+    server: MCPServer = PreflightServer(
         name="stl-preflight",
         title="STL preflight",
         description="Check LLM-written STL drone missions before they are planned and flown.",
-        instructions=INSTRUCTIONS,
+        instructions=READ_ONLY_INSTRUCTIONS if read_only else INSTRUCTIONS,
         version=__version__,
         log_level="INFO",
     )
-    _register_tools(server, settings, store)
+    core = Core(settings)
+    _register_tools(server, core, settings, store)
+    if not read_only:
+        _register_flight_tools(server, core, settings, store)
     register_resources(server, store)
     register_prompts(server, store)
     return server
-
-
-def serve(
-    settings: Settings, transport: str = "stdio", host: str = "127.0.0.1", port: int = 8000
-) -> None:
-    """Run the server until the client disconnects (stdio) or the process is stopped (http)."""
-    server = build_server(settings)
-    if transport == "stdio":
-        server.run("stdio")
-    elif transport == "http":
-        server.run("streamable-http", host=host, port=port)
-    else:
-        raise PreflightError(
-            f"unknown transport {transport!r}", fix="use --transport stdio or --transport http"
-        )

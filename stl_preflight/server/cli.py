@@ -1,7 +1,8 @@
 """The ``stl-preflight`` command (also ``python -m stl_preflight``).
 
     stl-preflight serve [--transport stdio|http] [--host 127.0.0.1] [--port 8000]
-                        [--data-dir D] [--allow-real-vehicle]
+                        [--data-dir D] [--allow-real-vehicle] [--read-only]
+                        [--allow-remote]   (HTTP off loopback; needs STL_PREFLIGHT_HTTP_TOKEN)
     stl-preflight demo [--out DIR]
     stl-preflight agent "COMMAND" --mission M [--model NAME] [--max-turns N] [--no-fly]
     stl-preflight decompose|check|plan SPEC.json --mission M [--level L] [--json]
@@ -65,6 +66,18 @@ def _parser() -> argparse.ArgumentParser:
         type=float,
         default=None,
         help="built-in simulator: simulated seconds per wall-clock second (default 10; <= 0: as fast as possible)",
+    )
+    serve.add_argument(
+        "--read-only",
+        action="store_true",
+        help="check and plan only: no flight tools are listed (execute_on_drone, flight_status, "
+        "abort_flight)",
+    )
+    serve.add_argument(
+        "--allow-remote",
+        action="store_true",
+        help="allow --host to be a non-loopback address (HTTP); requires a bearer token in "
+        "STL_PREFLIGHT_HTTP_TOKEN, which every request must send",
     )
     serve.add_argument("--log-level", default="INFO", choices=("DEBUG", "INFO", "WARNING", "ERROR"))
 
@@ -202,9 +215,16 @@ def _serve(args: argparse.Namespace) -> None:
         stream=sys.stderr,
         format="%(asctime)s %(levelname)s %(name)s: %(message)s",
     )
-    from stl_preflight.server.app import serve
+    from stl_preflight.server.transport import serve
 
-    serve(_settings(args), transport=args.transport, host=args.host, port=args.port)
+    serve(
+        _settings(args),
+        transport=args.transport,
+        host=args.host,
+        port=args.port,
+        read_only=args.read_only,
+        allow_remote=args.allow_remote,
+    )
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -33,6 +33,7 @@ from typing import Any
 from stl_preflight.config import Settings
 from stl_preflight.errors import NotFoundError, VehicleError
 from stl_preflight.store import Store
+from stl_preflight.vehicle import approval as approvals
 from stl_preflight.vehicle.base import FlightPlan
 from stl_preflight.vehicle.flights import MANAGER
 from stl_preflight.vehicle.gates import (
@@ -101,6 +102,7 @@ def execute_on_drone(
     *,
     wait: bool = True,
     disturbance: Mapping[str, Any] | None = None,
+    approval: str | None = None,
     settings: Settings,
     store: Store,
     progress: ProgressFn | None = None,
@@ -113,6 +115,7 @@ def execute_on_drone(
             fix="show this summary to the person, and only if they agree call execute_on_drone again with confirm=true",
             code="not_confirmed",
         )
+    approvals.require(settings, plan_id, backend, uri, approval)  # links that may be real
     plan = load_plan(plan_id, store)
     flight = MANAGER.prepare(
         plan, backend, uri, settings=settings, store=store, disturbance=disturbance

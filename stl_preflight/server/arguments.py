@@ -1,0 +1,122 @@
+"""Tool-argument errors in the project's what/fix form, and short excerpts of hostile input.
+
+The SDK validates a call's arguments against the tool's input model and reports pydantic's
+own text (several lines per field, a documentation URL, the whole rejected input). An LLM
+retries better on one sentence per argument — which argument, the value it sent (a short
+excerpt), what is expected — and a fix built from the tool's published input schema.
+Booleans are strict (``confirm: "yes"`` or ``1`` is refused, see ``app.py``), so the
+expected form of a boolean is "true or false".
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from pydantic import ValidationError
+
+from stl_preflight.errors import PreflightError
+
+EXCERPT_CHARS = 60
+
+
+def excerpt(value: Any, limit: int = EXCERPT_CHARS) -> str:
+    """``repr(value)`` cut to ``limit`` characters (with the full length when cut)."""
+    text = value if isinstance(value, str) else None
+    if text is None:
+        try:
+            text = repr(value)
+        except RecursionError:
+            text = f"<deeply nested {type(value).__name__}>"
+    else:
+        text = repr(text)
+    if len(text) <= limit:
+        return text
+    return f"{text[:limit]}… ({len(text)} characters)"
+
+
+def expected(prop: dict[str, Any]) -> str:
+    """What an input-schema property accepts, in words (type, bounds, choices)."""
+    if "enum" in prop:
+        return "one of " + ", ".join(excerpt(v, 30) for v in prop["enum"])
+    if "const" in prop:
+        return excerpt(prop["const"], 30)
+    options = prop.get("anyOf") or prop.get("oneOf")
+    if options:
+        return " or ".join(dict.fromkeys(expected(o) for o in options))
+    kind = prop.get("type")
+    words = {
+        "boolean": "true or false (a JSON boolean, not a string or a number)",
+        "integer": "an integer",
+        "number": "a number",
+        "string": "a string",
+        "object": "an object",
+        "array": "a list",
+        "null": "null",
+    }
+    if kind is None:
+        return "a value"
+    text = words.get(str(kind), str(kind))
+    bounds = []
+    for key, word in (
+        ("minimum", ">="),
+        ("exclusiveMinimum", ">"),
+        ("maximum", "<="),
+        ("exclusiveMaximum", "<"),
+    ):
+        if key in prop:
+            bounds.append(f"{word} {prop[key]:g}")
+    if bounds:
+        text += " " + " and ".join(bounds)
+    if kind == "array" and isinstance(prop.get("items"), dict):
+        items = prop["items"]
+        text += " of " + expected(items)
+    return text
+
+
+def argument_error(
+    tool: str, exc: ValidationError, schema: dict[str, Any] | None
+) -> PreflightError:
+    """The what/fix error for a call of ``tool`` whose arguments failed validation."""
+    properties: dict[str, Any] = (schema or {}).get("properties", {})
+    problems: dict[str, str] = {}
+    for error in exc.errors(include_url=False):
+        loc = error.get("loc") or ()
+        name = str(loc[0]) if loc else "arguments"
+        if name in problems:
+            continue  # one sentence per argument (a union reports every arm)
+        if error.get("type") == "missing":
+            problems[name] = f"{name} is missing"
+        elif error.get("type") == "extra_forbidden":
+            problems[name] = f"{name} is not an argument of {tool}"
+        else:
+            problems[name] = (
+                f"{name} = {excerpt(error.get('input'))} is refused ({error.get('msg')})"
+            )
+    fixes = []
+    for name in problems:
+        prop = properties.get(name)
+        if prop is None:
+            known = ", ".join(properties) or "none"
+            fixes.append(f"drop {name} (the arguments of {tool} are: {known})")
+        else:
+            fixes.append(f"{name}: {expected(prop)}")
+    return PreflightError(
+        f"invalid arguments for {tool}: " + "; ".join(problems.values()),
+        fix="call " + tool + " again with " + "; ".join(fixes),
+        code="invalid_arguments",
+    )
+
+
+def input_error(exc: ValidationError) -> PreflightError:
+    """A validation error raised inside the core (a mission or spec object), in what/fix form."""
+    problems = []
+    for error in exc.errors(include_url=False)[:5]:
+        where = ".".join(str(p) for p in error.get("loc") or ()) or "input"
+        problems.append(f"{where}: {error.get('msg')} (got {excerpt(error.get('input'), 40)})")
+    more = exc.error_count() - len(problems)
+    return PreflightError(
+        f"invalid input: {'; '.join(problems)}" + (f"; and {more} more" if more > 0 else ""),
+        fix="correct the fields named above (describe_mission shows a valid mission, "
+        "translate_command a valid spec) and call again",
+        code="invalid_input",
+    )
