@@ -163,17 +163,23 @@ class CappedLines:
         return self
 
     async def __anext__(self) -> str:
-        line = await anyio.to_thread.run_sync(self._raw.readline, self._limit + 1)
+        line = bytearray()
+        while True:  # a pipe may hand a line over in pieces
+            chunk = await anyio.to_thread.run_sync(self._raw.readline, self._limit + 1 - len(line))
+            line += chunk
+            if not chunk or chunk.endswith(b"\n") or len(line) > self._limit:
+                break
         if not line:
             raise StopAsyncIteration
-        if len(line) <= self._limit or (line.endswith(b"\n") and len(line) == self._limit + 1):
+        if line.endswith(b"\n") or len(line) <= self._limit:
             return line.decode("utf-8", errors="replace")
-        head, size = line[:4096], len(line)
-        while not line.endswith(b"\n"):
-            line = await anyio.to_thread.run_sync(self._raw.readline, 1 << 20)
-            if not line:
+        head, size = bytes(line[:4096]), len(line)
+        del line
+        while True:  # skip the rest of the line without keeping it
+            chunk = await anyio.to_thread.run_sync(self._raw.readline, 1 << 20)
+            size += len(chunk)
+            if not chunk or chunk.endswith(b"\n"):
                 break
-            size += len(line)
         log.warning(
             "refused a %d-byte message on stdio (limit %d bytes, Settings.max_message_bytes)",
             size,
