@@ -214,7 +214,10 @@ def spec(rng: random.Random, severity: str) -> Any:
     if rng.random() < 0.2:
         body["time_unit"] = rng.choice(["s", "step", "fortnight", 3])
     if rng.random() < 0.1:
-        return json.dumps(body)
+        try:
+            return json.dumps(body)  # some clients send the spec object as JSON text
+        except (ValueError, RecursionError):
+            return body
     return body
 
 
@@ -422,7 +425,7 @@ async def run(
                         f"{tool}: protocol error {str(exc)[:120]} for {short(args)}"
                     )
                     continue
-                except (ValueError, TypeError) as exc:  # the client refused to send (NaN…)
+                except (ValueError, TypeError, RecursionError) as exc:  # the client refused
                     tally.errors["client refused: " + type(exc).__name__] += 1
                     continue
                 judge(tool, args, result, schemas, tally)

@@ -35,7 +35,7 @@ from stl_preflight.config import Settings
 from stl_preflight.errors import PreflightError
 from stl_preflight.reach.report import FeasibilityReport
 from stl_preflight.server import confirm as confirmation
-from stl_preflight.server.arguments import argument_error, excerpt, input_error
+from stl_preflight.server.arguments import argument_error, bounded, excerpt, input_error
 from stl_preflight.server.prompt_handlers import register_prompts
 from stl_preflight.server.resources import register_resources
 from stl_preflight.server.results import report_lead, tool_result, trim_plan, trim_report
@@ -97,7 +97,7 @@ def tool_errors() -> Iterator[None]:
     try:
         yield
     except PreflightError as exc:
-        raise ToolError(str(exc)) from exc
+        raise ToolError(bounded(exc)) from exc
     except ValidationError as exc:
         raise ToolError(str(input_error(exc))) from exc
     except RecursionError as exc:

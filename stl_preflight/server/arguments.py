@@ -120,3 +120,25 @@ def input_error(exc: ValidationError) -> PreflightError:
         "translate_command a valid spec) and call again",
         code="invalid_input",
     )
+
+
+MAX_ERROR_CHARS = 2_000
+
+
+def bounded(exc: PreflightError) -> str:
+    """The error's text, with its message and fix cut to an excerpt when they echo huge input.
+
+    A core message may quote the offending value whole (a 10 MB unknown name, once per
+    mention); the client gets at most ``MAX_ERROR_CHARS`` of message and of fix.
+    """
+    text = str(exc)
+    if len(text) <= MAX_ERROR_CHARS:
+        return text
+    half = MAX_ERROR_CHARS // 2
+    message = exc.message
+    if len(message) > half:
+        message = f"{message[:half]}… (cut: {len(message)} characters)"
+    fix = exc.fix or ""
+    if len(fix) > half:
+        fix = f"{fix[:half]}… (cut)"
+    return message + (f"\nFix: {fix}" if fix else "")

@@ -15,6 +15,7 @@ from mcp.server.mcpserver import MCPServer
 from mcp.server.mcpserver.exceptions import ResourceNotFoundError
 
 from stl_preflight.errors import NotFoundError
+from stl_preflight.server.arguments import excerpt
 from stl_preflight.store import Store
 
 
@@ -73,7 +74,11 @@ def register_resources(server: MCPServer, store: Store) -> None:
         try:
             body = store.get(kind, record_id)
         except NotFoundError as exc:
-            raise ResourceNotFoundError(str(exc)) from exc
+            # Not the store's message: on a shared server it would list other clients' IDs.
+            raise ResourceNotFoundError(
+                f"no {kind} with id {excerpt(record_id)}\nFix: use an id returned by an earlier "
+                "call on this server"
+            ) from exc
         return json.dumps(body, indent=2, sort_keys=True)
 
     def plan(plan_id: str) -> str:

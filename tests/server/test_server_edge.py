@@ -156,3 +156,32 @@ def test_read_only_flag_is_in_the_help(script: str) -> None:
         [script, "serve", "--help"], capture_output=True, text=True, timeout=60, check=True
     ).stdout
     assert "--read-only" in out and "--allow-remote" in out
+
+
+@pytest.mark.anyio
+async def test_errors_echo_only_a_short_excerpt_and_no_other_records(
+    settings: Settings, store: Any
+) -> None:
+    from mcp import Client
+    from mcp.shared.exceptions import MCPError
+    from test_server_flight_gates import put_plan, text_of
+
+    from stl_preflight.server.app import build_server
+
+    other = put_plan(store)  # someone else's plan on a shared server
+    huge = "q" * 5_000_000
+    async with Client(build_server(settings), mode="2026-07-28") as client:
+        unknown_name = await client.call_tool(
+            "decompose_stl", {"spec": {"stl_formula": f"F[0,5] {huge}", "atomic_predicates": {}}}
+        )
+        unknown_plan = await client.call_tool(
+            "execute_on_drone", {"plan_id": "p-" + huge, "confirm": True}
+        )
+        unknown_tool = await client.call_tool(huge, {})
+        with pytest.raises(MCPError) as missing:
+            await client.read_resource("plan://p-nope")
+    for result in (unknown_name, unknown_plan, unknown_tool):
+        text = text_of(result)
+        assert result.is_error and len(text) < 2_500 and "Fix" in text, text[:300]
+        assert "q" * 1_100 not in text
+    assert "p-nope" in str(missing.value) and other not in str(missing.value)

@@ -48,7 +48,7 @@ async def test_fuzzed_calls_never_end_in_a_bare_error_or_a_hang(
             except TimeoutError:
                 tally.hangs.append(f"{tool}: {fuzz.short(args)}")
                 break
-            except (ValueError, TypeError):  # the client itself refused to send it (NaN …)
+            except (ValueError, TypeError, RecursionError):  # the client refused to send it
                 continue
             fuzz.judge(tool, args, result, schemas, tally)
     assert tally.failures == [] and tally.hangs == []
