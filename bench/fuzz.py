@@ -10,7 +10,9 @@ any horizon, ``x^2^2…``), missions by name, path and object with hostile field
 them to the console script over stdio, one session for all cases. Counts, per tool:
 
 * **failures**: a result whose text is the SDK's bare "Error executing tool NAME" (an
-  unexpected exception inside the server: no message, no fix), a protocol error, or a
+  unexpected exception inside the server: no message, no fix), an error in pydantic's raw
+  form (with its documentation URL) instead of the project's what/fix form, an error over
+  ``MAX_ERROR_TEXT`` characters (it echoes the input), a protocol error, or a
   successful result whose ``structuredContent`` does not validate against the tool's own
   ``outputSchema`` (checked with ``jsonschema``, independently of the SDK);
 * **hangs**: a call that does not answer within ``--time-limit`` seconds. After a hang the
@@ -44,6 +46,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 BARE = re.compile(r"^Error executing tool [A-Za-z_]+$")
+MAX_ERROR_TEXT = 5_000  # an error longer than this echoes the input
 
 TOOLS = (
     "decompose_stl",
@@ -182,7 +185,7 @@ def any_value(rng: random.Random, severity: str, depth: int = 0) -> Any:
 def formula(rng: random.Random, severity: str) -> str:
     """STL-ish text: random tokens, or one of the shapes that broke recursive passes."""
     shape = rng.randrange(6)
-    deep = rng.choice([50, 300] if severity == "ci" else [300, 1000, 5000])
+    deep = rng.choice([50, 400, 1200] if severity == "ci" else [300, 1000, 5000])
     if shape == 0:
         return " ".join(rng.choice(TOKENS) for _ in range(rng.randrange(1, 20)))
     if shape == 1:
@@ -349,6 +352,10 @@ def judge(
         tally.errors[tool] += 1
         if BARE.match(text.strip()) or not text.strip():
             tally.failures.append(f"{tool}: bare error {text!r} for {short(args)}")
+        elif "errors.pydantic.dev" in text:
+            tally.failures.append(f"{tool}: raw validation text {text[:120]!r} for {short(args)}")
+        elif len(text) > MAX_ERROR_TEXT:
+            tally.failures.append(f"{tool}: a {len(text)}-character error (echoed input?)")
         return
     schema = schemas.get(tool)
     if schema is not None:

@@ -138,3 +138,16 @@ async def test_the_sdk_client_with_the_token_lists_and_calls_tools(guarded_serve
         )
     assert "execute_on_drone" in names
     assert not result.is_error and (result.structured_content or {})["subformulas"]
+
+
+def test_a_request_body_over_the_cap_is_refused(guarded_server: str) -> None:
+    big = {**INIT, "params": {**INIT["params"], "padding": "x" * 5_000_000}}  # type: ignore[dict-item]
+    with httpx2.Client(timeout=60) as http:
+        refused = http.post(
+            guarded_server, json=big, headers={**HEADERS, "Authorization": f"Bearer {TOKEN}"}
+        )
+        after = http.post(
+            guarded_server, json=INIT, headers={**HEADERS, "Authorization": f"Bearer {TOKEN}"}
+        )
+    assert refused.status_code == 413 and "x" * 100 not in refused.text
+    assert after.status_code == 200
