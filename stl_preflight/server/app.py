@@ -87,51 +87,41 @@ StrictFlag = Annotated[bool, Field(strict=True)]
 # --------------------------------------------------------------------------- helpers
 
 
+# What hostile input (deep nesting, huge numbers) does to a recursive, numeric core, named
+# for what it is, with a fix: (message, fix, code).
+_RESOURCE_FAILURES: dict[type[Exception], tuple[str, str, str]] = {
+    RecursionError: (
+        "the input is nested too deeply for this server",
+        "write the formula or mission with less nesting (split it into atomic_predicates, "
+        "flatten repeated operators)",
+        "too_deep",
+    ),
+    MemoryError: (
+        "the input needs more memory than this server has",
+        "make the spec or mission smaller (fewer regions, a shorter horizon, fewer repeated "
+        "sub-formulas)",
+        "too_large",
+    ),
+    OverflowError: (
+        "a number in the input is too large to compute with",
+        "use numbers of ordinary size (metres, seconds, steps)",
+        "overflow",
+    ),
+}
+
+
 @contextmanager
 def tool_errors() -> Iterator[None]:
-    """Anticipated failures → ``ToolError`` with the actionable text; nothing else is caught.
-
-    Recursion, memory and overflow errors are what hostile input (deep nesting, huge
-    numbers) does to a recursive, numeric core: they are named for what they are, with a fix.
-    """
+    """Anticipated failures → ``ToolError`` with the actionable text; nothing else is caught."""
     try:
         yield
     except PreflightError as exc:
         raise ToolError(bounded(exc)) from exc
     except ValidationError as exc:
         raise ToolError(str(input_error(exc))) from exc
-    except RecursionError as exc:
-        raise ToolError(
-            str(
-                PreflightError(
-                    "the input is nested too deeply for this server",
-                    fix="write the formula or mission with less nesting (split it into "
-                    "atomic_predicates, flatten repeated operators)",
-                    code="too_deep",
-                )
-            )
-        ) from exc
-    except MemoryError as exc:
-        raise ToolError(
-            str(
-                PreflightError(
-                    "the input needs more memory than this server has",
-                    fix="make the spec or mission smaller (fewer regions, a shorter horizon, "
-                    "fewer repeated sub-formulas)",
-                    code="too_large",
-                )
-            )
-        ) from exc
-    except OverflowError as exc:
-        raise ToolError(
-            str(
-                PreflightError(
-                    f"a number in the input is too large to compute with ({excerpt(str(exc))})",
-                    fix="use numbers of ordinary size (metres, seconds, steps)",
-                    code="overflow",
-                )
-            )
-        ) from exc
+    except (RecursionError, MemoryError, OverflowError) as exc:
+        message, fix, code = next(v for k, v in _RESOURCE_FAILURES.items() if isinstance(exc, k))
+        raise ToolError(str(PreflightError(message, fix=fix, code=code))) from exc
 
 
 class Core:
@@ -155,13 +145,10 @@ class Core:
         if ctx is not None:
             kwargs["progress"] = progress_bridge(ctx.report_progress, cancelled)
 
-        def job(cancel: threading.Event) -> T:
-            return fn(*args, **kwargs)
-
         pool = self.heavy if heavy else self.light
         with tool_errors():
             try:
-                return await pool.run(job, cancelled)
+                return await pool.run(lambda _: fn(*args, **kwargs), cancelled)
             except CallCancelled as exc:  # a progress report after the client left
                 raise ToolError("the call was cancelled") from exc
 
