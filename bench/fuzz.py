@@ -38,6 +38,7 @@ import sys
 import time
 from collections import Counter
 from collections.abc import Iterator
+from contextlib import AsyncExitStack
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -408,37 +409,51 @@ async def run(
         env={**os.environ, "STL_PREFLIGHT_DATA_DIR": str(data_dir)},
     )
     tally = Tally()
-    memory: list[dict[str, int | None]] = []
+    memory: list[dict[str, Any]] = []
     pending = list(cases(n, seed, severity))
     started = time.monotonic()
     while pending:
-        async with Client(params, mode=era) as client:  # type: ignore[arg-type]
-            pid = server_pid()
-            schemas = {t.name: t.output_schema for t in (await client.list_tools()).tools}
-            first = rss_kb(pid)
-            hung = False
+        pid: int | None = None
+        first: int | None = None
+        why = "done"
+        async with AsyncExitStack() as stack:
+            client = await stack.enter_async_context(Client(params, mode=era))  # type: ignore[arg-type]
+            with anyio.fail_after(180):  # a fresh server: the tool list
+                pid = server_pid()
+                schemas = {t.name: t.output_schema for t in (await client.list_tools()).tools}
+                first = rss_kb(pid)
             while pending:
                 tool, args = pending.pop(0)
                 tally.calls[tool] += 1
+                done = n - len(pending)
+                if done % 500 == 0:
+                    print(
+                        f"[{time.monotonic() - started:7.0f} s] {done} cases, "
+                        f"{len(tally.failures)} failures, {len(tally.hangs)} hangs, "
+                        f"server RSS {rss_kb(pid)} kB",
+                        file=sys.stderr,
+                        flush=True,
+                    )
                 try:
                     with anyio.fail_after(time_limit_s):
                         result = await client.call_tool(tool, args)
                 except TimeoutError:
                     tally.hangs.append(f"{tool}: no answer in {time_limit_s:g} s for {short(args)}")
-                    hung = True
+                    why = "hang"
                     break
                 except MCPError as exc:
                     tally.failures.append(
                         f"{tool}: protocol error {str(exc)[:120]} for {short(args)}"
                     )
+                    if rss_kb(pid) is None:  # the server is gone
+                        why = "server exited"
+                        break
                     continue
                 except (ValueError, TypeError, RecursionError) as exc:  # the client refused
                     tally.errors["client refused: " + type(exc).__name__] += 1
                     continue
                 judge(tool, args, result, schemas, tally)
-            memory.append({"start_kb": first, "end_kb": rss_kb(pid), "pid": pid})
-            if hung:
-                continue
+            memory.append({"start_kb": first, "end_kb": rss_kb(pid), "pid": pid, "ended": why})
     tally.seconds = time.monotonic() - started
     return {
         "cases": n,
@@ -476,7 +491,7 @@ def main() -> int:
         f"{len(out['sessions'])} server session(s)"
     )
     for s in out["sessions"]:
-        print(f"  server RSS start {s['start_kb']} kB, end {s['end_kb']} kB")
+        print(f"  server RSS start {s['start_kb']} kB, end {s['end_kb']} kB ({s['ended']})")
     for line in out["failures"][:50] + out["hangs"][:50]:
         print("  " + line)
     if a.json:
