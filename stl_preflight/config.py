@@ -65,12 +65,12 @@ class Settings:
     start_tolerance_m: float = 0.3  # preflight: vehicle must stand this close to the plan start
     geofence_margin_m: float = 0.3  # in flight: land when this far outside the workspace
     link_timeout_s: float = 10.0  # connect/handshake timeout (wall s)
-    # the MCP server's edge (server/): worker threads for heavy tool calls (check, plan,
-    # decompose, fly; few: pure-Python work holds the GIL, and every extra thread slows the
-    # event loop that answers tools/list) and for light ones (describe, list, status,
-    # abort), how long a
-    # handshake-era confirmation dialog may stay open, how long a one-time approval code
-    # for a real vehicle stays valid, and the largest message a transport accepts
+    # the MCP server's edge (server/): worker threads for heavy tool calls (decompose,
+    # check, plan; few: pure-Python work holds the GIL, and every extra thread slows the
+    # event loop that answers tools/list), for light ones (describe, list, status, abort)
+    # and, as many, for flights waiting to land; how long a handshake-era confirmation
+    # dialog may stay open, how long a one-time approval code for a real vehicle stays
+    # valid, and the largest message a transport accepts
     server_workers: int = 2
     server_light_workers: int = 4
     confirm_timeout_s: float = 300.0

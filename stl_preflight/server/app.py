@@ -125,18 +125,27 @@ def tool_errors() -> Iterator[None]:
 
 
 class Core:
-    """Runs core functions on the server's two bounded worker pools (see ``workers.py``)."""
+    """Runs core functions on the server's bounded worker pools (see ``workers.py``).
+
+    ``heavy``: decompose, check, plan; ``light``: describe, list, status, abort and the
+    flight gates; ``flight``: execute_on_drone waiting for a landing. ``abort_flight``
+    therefore never waits behind a computation or another flight.
+    """
 
     def __init__(self, settings: Settings) -> None:
-        self.heavy = WorkerPool("stl-preflight-heavy", settings.server_workers)
-        self.light = WorkerPool("stl-preflight-light", settings.server_light_workers)
+        self.pools = {
+            "heavy": WorkerPool("stl-preflight-heavy", settings.server_workers),
+            "light": WorkerPool("stl-preflight-light", settings.server_light_workers),
+            # a flight waits (mostly asleep) for its landing: not in the way of the others
+            "flight": WorkerPool("stl-preflight-flight", settings.server_light_workers),
+        }
 
     async def run(
         self,
         fn: Callable[..., T],
         /,
         *args: Any,
-        heavy: bool = True,
+        pool: Literal["heavy", "light", "flight"] = "heavy",
         ctx: Context | None = None,
         **kwargs: Any,
     ) -> T:
@@ -145,10 +154,9 @@ class Core:
         if ctx is not None:
             kwargs["progress"] = progress_bridge(ctx.report_progress, cancelled)
 
-        pool = self.heavy if heavy else self.light
         with tool_errors():
             try:
-                return await pool.run(lambda _: fn(*args, **kwargs), cancelled)
+                return await self.pools[pool].run(lambda _: fn(*args, **kwargs), cancelled)
             except CallCancelled as exc:  # a progress report after the client left
                 raise ToolError("the call was cancelled") from exc
 
@@ -230,7 +238,7 @@ def _register_tools(server: MCPServer, core: Core, settings: Settings, store: St
     async def list_missions() -> MissionList:
         from stl_preflight.tools.missions import list_missions as listing
 
-        return await core.run(listing, heavy=False)
+        return await core.run(listing, pool="light")
 
     @server.tool(
         annotations=read_only("Describe mission"),
@@ -246,7 +254,7 @@ def _register_tools(server: MCPServer, core: Core, settings: Settings, store: St
     ) -> Annotated[CallToolResult, MissionDescription]:
         from stl_preflight.tools.missions import describe_mission as describe
 
-        result = await core.run(describe, mission, heavy=False, settings=settings)
+        result = await core.run(describe, mission, pool="light", settings=settings)
         return tool_result(result, lead=result.summary)
 
     @server.tool(
@@ -374,7 +382,7 @@ def _register_flight_tools(server: MCPServer, core: Core, settings: Settings, st
         from stl_preflight.tools.execute import check_flight_gates
 
         proposal: FlightProposal = await core.run(
-            check_flight_gates, plan_id, backend, uri, heavy=False, settings=settings, store=store
+            check_flight_gates, plan_id, backend, uri, pool="light", settings=settings, store=store
         )
         if not confirmation.can_ask(ctx):
             return confirmation.Decision(outcome="no_dialog")
@@ -460,6 +468,7 @@ def _register_flight_tools(server: MCPServer, core: Core, settings: Settings, st
             backend,
             uri,
             confirmed,
+            pool="flight",
             ctx=ctx,
             wait=wait,
             approval=code,
@@ -482,7 +491,7 @@ def _register_flight_tools(server: MCPServer, core: Core, settings: Settings, st
     ) -> Annotated[CallToolResult, FlightReport]:
         from stl_preflight.tools.execute import flight_status as status
 
-        report = await core.run(status, flight_id, heavy=False, settings=settings, store=store)
+        report = await core.run(status, flight_id, pool="light", settings=settings, store=store)
         return tool_result(report, lead=report.message)
 
     @server.tool(
@@ -503,7 +512,7 @@ def _register_flight_tools(server: MCPServer, core: Core, settings: Settings, st
     ) -> Annotated[CallToolResult, FlightReport]:
         from stl_preflight.tools.execute import abort_flight as abort
 
-        report = await core.run(abort, flight_id, heavy=False, settings=settings, store=store)
+        report = await core.run(abort, flight_id, pool="light", settings=settings, store=store)
         return tool_result(report, lead=report.message)
 
 

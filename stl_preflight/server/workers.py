@@ -2,9 +2,10 @@
 
 The core (parser, reachability, MILP, vehicle links) is synchronous and may run for
 minutes. Each tool call runs it on a thread of a fixed-size pool, so a burst of heavy calls
-queues instead of starving the server: the event loop keeps answering ``tools/list``,
-resources and calls on the *light* pool (describe, list, flight status, abort) while the
-*heavy* pool (decompose, check, plan, fly) is busy.
+queues instead of starving the server: the event loop keeps answering ``tools/list`` and
+resources, and the *light* pool (describe, list, flight status, abort) and the *flight*
+pool (flights waiting to land) keep going while the *heavy* pool (decompose, check, plan)
+is busy (``app.Core``).
 
 Cancellation: when the client cancels a call or disconnects, the awaiting task is
 cancelled; the job's cancel flag is set, so
