@@ -34,6 +34,7 @@ from typing import Any
 from stl_preflight.config import Settings
 from stl_preflight.errors import VehicleError
 from stl_preflight.store import Store
+from stl_preflight.vehicle import approval as approvals
 from stl_preflight.vehicle.base import FlightPlan
 from stl_preflight.vehicle.flights import MANAGER, interrupt_if_orphaned
 from stl_preflight.vehicle.gates import (
@@ -113,6 +114,7 @@ def execute_on_drone(
     *,
     wait: bool = True,
     disturbance: Mapping[str, Any] | None = None,
+    approval: str | None = None,
     settings: Settings,
     store: Store,
     progress: ProgressFn | None = None,
@@ -136,6 +138,7 @@ def execute_on_drone(
             fix="show this summary to the person, and only if they agree call execute_on_drone again with confirm=true",
             code="not_confirmed",
         )
+    approvals.require(settings, plan_id, backend, uri, approval)  # links that may be real
     plan = proposal.plan
     if plan is None:  # check_flight_gates always attaches it
         raise VehicleError(f"plan {plan_id!r} was not loaded by the gates", code="bad_plan")
