@@ -1,7 +1,7 @@
 """The ``stl-preflight`` command (also ``python -m stl_preflight``).
 
     stl-preflight serve [--transport stdio|http] [--host 127.0.0.1] [--port 8000]
-                        [--data-dir D] [--allow-real-vehicle] [--read-only]
+                        [--data-dir D] [--missions-dir DIR] [--allow-real-vehicle] [--read-only]
                         [--allow-remote]   (HTTP off loopback; needs STL_PREFLIGHT_HTTP_TOKEN)
     stl-preflight demo [--out DIR]
     stl-preflight agent "COMMAND" --mission M [--model NAME] [--max-turns N] [--no-fly]
@@ -18,6 +18,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -49,6 +50,17 @@ def _parser() -> argparse.ArgumentParser:
             "env STL_PREFLIGHT_DATA_DIR)",
         )
 
+    def missions_dir(q: argparse.ArgumentParser) -> None:
+        q.add_argument(
+            "--missions-dir",
+            type=Path,
+            action="append",
+            default=None,
+            metavar="DIR",
+            help="a folder mission files may be read from (repeatable; default: the working "
+            "directory, none if it is /; env STL_PREFLIGHT_MISSIONS_DIR); bundled missions always",
+        )
+
     serve = sub.add_parser(
         "serve", help="run the MCP server (stdio for Claude Desktop, or streamable HTTP)"
     )
@@ -56,6 +68,7 @@ def _parser() -> argparse.ArgumentParser:
     serve.add_argument("--host", default="127.0.0.1", help="HTTP bind address (default 127.0.0.1)")
     serve.add_argument("--port", type=int, default=8000, help="HTTP port (default 8000)")
     data_dir(serve)
+    missions_dir(serve)
     serve.add_argument(
         "--allow-real-vehicle",
         action="store_true",
@@ -122,6 +135,7 @@ def _parser() -> argparse.ArgumentParser:
         q.add_argument("--level", type=int, default=1, choices=(0, 1, 2))
         q.add_argument("--json", action="store_true", help="print the result as JSON")
         data_dir(q)
+        missions_dir(q)
 
     missions = sub.add_parser("missions", help="list the bundled missions")
     missions.add_argument(
@@ -138,6 +152,12 @@ def _settings(args: argparse.Namespace) -> Settings:
         settings = settings.replace(allow_real_vehicle=True)
     if getattr(args, "sim_time_scale", None) is not None:
         settings = settings.replace(sim_time_scale=args.sim_time_scale)
+    if getattr(args, "missions_dir", None):
+        folders = tuple(Path(d).expanduser().resolve() for d in args.missions_dir)
+        settings = settings.replace(missions_dirs=folders)
+        # Readers that build their own Settings (the prompts' mission argument) see the same
+        # folders through the environment variable that Settings reads.
+        os.environ["STL_PREFLIGHT_MISSIONS_DIR"] = os.pathsep.join(str(f) for f in folders)
     return settings
 
 
@@ -171,11 +191,11 @@ def _print_result(result: BaseModel, as_json: bool) -> None:
 
 def _run_tool(args: argparse.Namespace) -> BaseModel:
     spec = _read_spec(args.spec)
+    settings = _settings(args)
     if args.command == "decompose":
         from stl_preflight.tools.decompose import decompose_stl
 
-        return decompose_stl(spec, args.level, args.mission)
-    settings = _settings(args)
+        return decompose_stl(spec, args.level, args.mission, settings=settings)
     from stl_preflight.tools.common import open_store
 
     store = open_store(settings)

@@ -116,3 +116,35 @@ def test_cli_one_line_keeps_the_message_and_the_fix_but_not_the_caret() -> None:
 def test_cli_main_returns_2_without_a_command(capsys: pytest.CaptureFixture[str]) -> None:
     assert main([]) == 2
     assert "usage" in capsys.readouterr().err
+
+
+def test_cli_missions_dir_opens_a_folder_and_nothing_else(script: str, tmp_path: Path) -> None:
+    import shutil
+
+    import stl_preflight.mission as mission_pkg
+
+    folder, elsewhere = tmp_path / "missions", tmp_path / "elsewhere"
+    folder.mkdir()
+    elsewhere.mkdir()
+    shutil.copy(
+        Path(mission_pkg.__file__).parent / "bundled" / "corridor.yaml", folder / "mine.yaml"
+    )
+    spec = tmp_path / "spec.json"
+    spec.write_text(json.dumps({"stl_formula": "F[0,10] g1"}))
+    env = {"PATH": "/usr/bin:/bin", "STL_PREFLIGHT_DATA_DIR": str(tmp_path), "HOME": str(tmp_path)}
+
+    def decompose(ref: str, *extra: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(
+            [script, "decompose", str(spec), "--mission", ref, "--json", *extra],
+            capture_output=True, text=True, timeout=100, env=env, cwd=elsewhere, check=False,
+        )  # fmt: skip
+
+    absent = decompose("mine.yaml")  # the working directory (elsewhere) holds no such file
+    assert absent.returncode == 2 and "does not exist in the missions folders" in absent.stderr
+    outside = decompose(str(folder / "mine.yaml"))  # a file outside the allowed folders
+    assert outside.returncode == 2 and "not an allowed mission file" in outside.stderr
+    assert "--missions-dir" in outside.stderr  # the fix names the flag that opens a folder
+    for ref in ("mine.yaml", str(folder / "mine.yaml")):
+        allowed = decompose(ref, "--missions-dir", str(folder))
+        assert allowed.returncode == 0, allowed.stderr
+        assert [s["text"] for s in json.loads(allowed.stdout)["subformulas"]] == ["F[0,10] g1"]
