@@ -12,9 +12,9 @@ from collections.abc import Callable
 
 import yaml
 from mcp.server.mcpserver import MCPServer
-from mcp.server.mcpserver.exceptions import ResourceNotFoundError
+from mcp.server.mcpserver.exceptions import ResourceError, ResourceNotFoundError
 
-from stl_preflight.errors import NotFoundError
+from stl_preflight.errors import NotFoundError, PreflightError
 from stl_preflight.server.arguments import excerpt
 from stl_preflight.store import Store
 
@@ -79,6 +79,8 @@ def register_resources(server: MCPServer, store: Store) -> None:
                 f"no {kind} with id {excerpt(record_id)}\nFix: use an id returned by an earlier "
                 "call on this server"
             ) from exc
+        except PreflightError as exc:  # a record that fails its signature (store.py), a busy store
+            raise ResourceError(str(exc)) from exc
         return json.dumps(body, indent=2, sort_keys=True)
 
     def plan(plan_id: str) -> str:

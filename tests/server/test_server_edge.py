@@ -185,3 +185,30 @@ async def test_errors_echo_only_a_short_excerpt_and_no_other_records(
         assert result.is_error and len(text) < 2_500 and "Fix" in text, text[:300]
         assert "q" * 1_100 not in text
     assert "p-nope" in str(missing.value) and other not in str(missing.value)
+
+
+@pytest.mark.anyio
+async def test_an_edited_plan_record_reads_as_a_clear_resource_error(
+    settings: Settings, store: Any
+) -> None:
+    import sqlite3
+
+    from mcp import Client
+    from mcp.shared.exceptions import MCPError
+    from test_server_flight_gates import put_plan
+
+    from stl_preflight.server.app import build_server
+
+    plan_id = put_plan(store)
+    db = sqlite3.connect(store.path)
+    with db:
+        db.execute(
+            "UPDATE records SET body = replace(body, '\"level\"', '\"levels\"') WHERE id=?",
+            (plan_id,),
+        )
+    db.close()
+    async with Client(build_server(settings), mode="2026-07-28") as client:
+        with pytest.raises(MCPError) as edited:
+            await client.read_resource(f"plan://{plan_id}")
+    # the store's reason (the signature does not match), not the SDK's generic crash text
+    assert "signature" in str(edited.value) and "Fix" in str(edited.value), str(edited.value)
