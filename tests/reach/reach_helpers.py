@@ -20,3 +20,16 @@ def open_field(*, regions: tuple[Region, ...] = (), start: tuple[float, float] =
         start=Start(x=start[0], y=start[1]),
         regions=(Region(name="goal", box=(6, 7, 4, 6), role="goal"), *regions),
     )
+
+
+def diagonal(limit: str) -> Mission:
+    """Issue 10's case: no obstacles, 1.01 m/s, 10 steps of 1 s, start (1, 1), goal [11,12]²."""
+    return Mission(
+        name="diagonal",
+        workspace=Workspace(x=(0, 13), y=(0, 13)),
+        time_step_s=1.0,
+        horizon_steps=10,
+        vehicle=Vehicle(model="single_integrator", max_speed=1.01, speed_limit=limit),  # type: ignore[arg-type]
+        start=Start(x=1.0, y=1.0),
+        regions=(Region(name="goal", box=(11, 12, 11, 12), role="goal"),),
+    )

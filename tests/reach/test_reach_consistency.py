@@ -13,10 +13,10 @@ from collections.abc import Callable
 
 import numpy as np
 import pytest
-from reach_helpers import open_field
+from reach_helpers import diagonal, open_field
 
 from stl_preflight.config import Settings
-from stl_preflight.mission.model import Mission, Region, Start, Vehicle, Workspace
+from stl_preflight.mission.model import Mission, Region
 from stl_preflight.mission.resolve import parse_for_mission
 from stl_preflight.stl.robustness import robustness_at
 from stl_preflight.store import Store
@@ -25,18 +25,6 @@ from stl_preflight.tools.planning import plan_mission
 
 WALL = Region(name="wall", box=(3, 5, 0, 10), role="obstacle")
 EARLY_WALL = Region(name="wall", box=(3, 5, 0, 10), role="obstacle", active=((0, 10),))
-
-
-def diagonal(limit: str) -> Mission:
-    return Mission(
-        name="diagonal",
-        workspace=Workspace(x=(0, 13), y=(0, 13)),
-        time_step_s=1.0,
-        horizon_steps=10,
-        vehicle=Vehicle(model="single_integrator", max_speed=1.01, speed_limit=limit),  # type: ignore[arg-type]
-        start=Start(x=1.0, y=1.0),
-        regions=(Region(name="goal", box=(11, 12, 11, 12), role="goal"),),
-    )
 
 
 def per_axis() -> Mission:

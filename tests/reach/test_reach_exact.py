@@ -11,26 +11,13 @@ import math
 
 import numpy as np
 import pytest
-from reach_helpers import open_field
+from reach_helpers import diagonal, open_field
 
 from stl_preflight.config import Settings
-from stl_preflight.mission.model import Mission, Region, Start, Vehicle, Workspace
+from stl_preflight.mission.model import Mission, Region
 from stl_preflight.reach.paths import shortest
 from stl_preflight.reach.polygons import polygon
 from stl_preflight.tools.feasibility import check_feasibility
-
-
-def diagonal(limit: str) -> Mission:
-    """Issue 10's case: no obstacles, 1.01 m/s, 10 steps of 1 s, start (1, 1), goal [11,12]²."""
-    return Mission(
-        name="diagonal",
-        workspace=Workspace(x=(0, 13), y=(0, 13)),
-        time_step_s=1.0,
-        horizon_steps=10,
-        vehicle=Vehicle(model="single_integrator", max_speed=1.01, speed_limit=limit),  # type: ignore[arg-type]
-        start=Start(x=1.0, y=1.0),
-        regions=(Region(name="goal", box=(11, 12, 11, 12), role="goal"),),
-    )
 
 
 def piece(formula: str, mission: Mission, settings: Settings, level: int = 0):  # type: ignore[no-untyped-def]
