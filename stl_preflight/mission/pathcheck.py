@@ -11,7 +11,7 @@ The map constraints are STL formulas too, judged by the same continuous monitor
 
 The spec is judged on ``[0, horizon_steps]`` (the flight ends there); the map on the
 whole path (the vehicle flies all of it). A path is accepted when both robustness
-values are ``>= -tol``.
+values are ``>= -tol``; the planner and the flight gates both use :data:`ACCEPT_TOL`.
 """
 
 from __future__ import annotations
@@ -22,6 +22,10 @@ from stl_preflight.mission.geometry import region_formula
 from stl_preflight.mission.model import Mission
 from stl_preflight.stl.ast import Always, And, Formula, Interval, Not, Num, Predicate, TimeUnit, Var
 from stl_preflight.stl.continuous import PathRobustness, Trajectory, path_robustness
+
+#: robustness accepted as satisfied: the MILP solver's feasibility tolerance, so a plan that
+#: meets its constraints up to solver round-off is not refused (planner and gates alike)
+ACCEPT_TOL = 1e-6
 
 __all__ = ["PathCheck", "check_path", "map_constraints", "plan_trajectory"]
 

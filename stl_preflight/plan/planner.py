@@ -21,14 +21,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from stl_preflight.mission.model import Mission
-from stl_preflight.mission.pathcheck import check_path
+from stl_preflight.mission.pathcheck import ACCEPT_TOL, check_path
 from stl_preflight.plan.budget import BuildClock
 from stl_preflight.plan.problem import PlanProblem, build_problem
 from stl_preflight.plan.solve import ProgressFn, SolveReport, solve_model
 from stl_preflight.stl.ast import Formula, TimeUnit
 from stl_preflight.stl.continuous import Trajectory
 
-ACCEPT_TOL = 1e-6
 Array = NDArray[np.float64]
 
 

@@ -14,24 +14,7 @@ from typing import Any
 
 from pydantic import ValidationError
 
-from stl_preflight.errors import PreflightError
-
-EXCERPT_CHARS = 60
-
-
-def excerpt(value: Any, limit: int = EXCERPT_CHARS) -> str:
-    """``repr(value)`` cut to ``limit`` characters (with the full length when cut)."""
-    text = value if isinstance(value, str) else None
-    if text is None:
-        try:
-            text = repr(value)
-        except RecursionError:
-            text = f"<deeply nested {type(value).__name__}>"
-    else:
-        text = repr(text)
-    if len(text) <= limit:
-        return text
-    return f"{text[:limit]}… ({len(text)} characters)"
+from stl_preflight.errors import PreflightError, excerpt
 
 
 def expected(prop: dict[str, Any]) -> str:

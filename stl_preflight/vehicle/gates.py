@@ -26,6 +26,7 @@ import itertools
 import math
 
 from stl_preflight.errors import VehicleError
+from stl_preflight.mission.pathcheck import ACCEPT_TOL
 from stl_preflight.store import Store
 from stl_preflight.vehicle.base import FlightPlan, geofence_for
 
@@ -33,7 +34,6 @@ BACKENDS = ("sim", "crazyflie", "mavlink")
 # hard limits of each backend on the horizontal speed norm, m/s (whatever the mission says)
 BACKEND_MAX_SPEED_MPS = {"sim": math.inf, "crazyflie": 2.0, "mavlink": 12.0}
 _TOL = 1e-3
-ACCEPT_TOL = 1e-6  # the planner's acceptance tolerance (solver feasibility), plan/planner.py
 
 
 def load_plan(plan_id: str, store: Store) -> FlightPlan:
