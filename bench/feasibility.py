@@ -15,6 +15,14 @@ compiled kernels and results cached, and (when every piece is feasible) the join
 check, which naive does not do: its share of ours' warm time is the ``joint`` column.
 
     .venv/bin/python bench/feasibility.py [--quick] [--naive-budget-s S] [--cases a,b]
+    .venv/bin/python bench/feasibility.py --wind [--quick] [--cases a,b]
+
+``--wind``: the cost of the disturbance instead — ours' warm time on each case as it is
+(calm) and with ``vehicle.disturbance`` set (``WIND``: the bound per case), side by side,
+written to bench/results/feasibility-wind.json (``--quick``: feasibility-wind-quick.json).
+In wind the start-at-rest witness proves nothing, so pieces it decided go to the grid; the
+single-integrator and 4-D grids play the disturbance game; the joint check plans with the
+wind reserve (``stl_preflight.plan.wind``).
 
 prints a table and writes bench/results/feasibility.json (``--quick``:
 feasibility-quick.json). Cold = a fresh process (via
@@ -68,7 +76,8 @@ from stl_preflight.mission.resolve import parse_for_mission
 from stl_preflight.reach import cache as reach_cache
 from stl_preflight.reach.abstraction import Model, double_integrator_model, position_model
 from stl_preflight.reach.cache import ResultCache
-from stl_preflight.reach.check import _tolerance
+from stl_preflight.reach.check import piece_tolerance
+from stl_preflight.reach.run import obstacles as reach_obstacles
 from stl_preflight.reach.solver import Problem, interpolate, solver_settings
 from stl_preflight.reach.surfaces import BIG, rho
 from stl_preflight.reach.tubes import ReachContext, SolveRecord, horizon_steps, nnf, value_at_zero
@@ -76,7 +85,7 @@ from stl_preflight.reach.verdicts import EXACT
 from stl_preflight.stl.ast import is_temporal_free
 from stl_preflight.stl.decompose import decompose
 from stl_preflight.store import Store
-from stl_preflight.tools.feasibility import _obstacles, check_feasibility, start_state
+from stl_preflight.tools.feasibility import check_feasibility
 
 ROOT = Path(__file__).resolve().parent
 
@@ -128,8 +137,17 @@ def cases() -> dict[str, tuple[Any, dict[str, Any], dict[str, Any]]]:
     }
 
 
-def mission_of(name: str) -> Any:
-    return four_d_mission() if name == "di-4d" else name
+def mission_of(name: str, disturbance: float = 0.0) -> Any:
+    m = four_d_mission() if name == "di-4d" else name
+    if disturbance == 0.0:
+        return m
+    mission = load_mission(m) if isinstance(m, str) else m
+    windy = mission.vehicle.model_copy(update={"disturbance": disturbance})
+    return mission.model_copy(update={"vehicle": windy})
+
+
+#: the disturbance bound (m/s^2: every case is a double integrator) of each case in --wind
+WIND = {"school-bus": 0.1, "corridor": 0.2, "half-plane": 0.2, "4d": 0.2}
 
 
 def make_settings(data: Path, quick: bool) -> Settings:
@@ -147,12 +165,12 @@ LAST: dict[str, Any] = {}  # the last report's overall verdict and timings
 
 
 def ours(
-    case: str, settings: Settings, store: Store | None, edited: bool = False
+    case: str, settings: Settings, store: Store | None, edited: bool = False, wind: float = 0.0
 ) -> dict[str, dict[str, Any]]:
     mission, spec, edit = cases()[case]
     report = check_feasibility(
         edit if edited else spec,
-        mission_of(mission),
+        mission_of(mission, wind),
         settings=settings,
         store=store,
         pictures="none",
@@ -249,11 +267,11 @@ def naive(case: str, settings: Settings, budget_s: float) -> dict[str, Any]:
     mission_name, spec, _ = cases()[case]
     m = load_mission(mission_of(mission_name))
     sp = parse_for_mission(spec, m)
-    x0 = start_state(m, None)
-    dec = decompose(sp, 1, horizon_steps=m.horizon_steps, set_size=lambda f: set_size(f, m))
+    x0 = m.start_with(None)
+    dec = decompose(sp, 1, set_size=lambda f: set_size(f, m))
     model = naive_model(m, settings)
     npos = 3 if model.grid.names[:3] == ("x", "y", "z") else 2
-    obstacles = _obstacles(m, npos)
+    obstacles = reach_obstacles(m, npos)
     pieces: dict[str, dict[str, Any]] = {}
     logs: list[StepLog] = []
     pending: dict[str, float] = {}  # piece -> simulated seconds not done
@@ -288,7 +306,7 @@ def naive(case: str, settings: Settings, budget_s: float) -> dict[str, Any]:
         logs += ctx.log
         v0 = interpolate(ctx.grid, values, [x0.get(n, 0.0) for n in ctx.grid.names])
         pieces[sub.text] = {
-            "verdict": _tolerance(g, ctx).verdict(v0),
+            "verdict": piece_tolerance(g, ctx).verdict(v0),
             "seconds": time.perf_counter() - t0,
         }
     seconds = time.perf_counter() - t_start
@@ -384,14 +402,45 @@ def cold(case: str, impl: str, quick: bool, budget_s: float) -> dict[str, Any]:
         return result
 
 
-def warm_ours(case: str, quick: bool, data: Path) -> tuple[float, dict[str, dict[str, Any]]]:
+def warm_ours(
+    case: str, quick: bool, data: Path, wind: float = 0.0
+) -> tuple[float, dict[str, dict[str, Any]]]:
     settings = make_settings(data, quick)
-    ours(case, settings, None)  # compile
+    ours(case, settings, None, wind=wind)  # compile
     reach_cache.clear_memory()
-    store = Store(data / f"warm-{case}.sqlite3")
+    store = Store(data / f"warm-{case}-{wind:g}.sqlite3")
     t = time.perf_counter()
-    verdicts = ours(case, settings, store)
+    verdicts = ours(case, settings, store, wind=wind)
     return time.perf_counter() - t, verdicts
+
+
+def wind_costs(case_names: list[str], quick: bool) -> None:
+    """``--wind``: warm time calm vs with the case's disturbance bound (module docstring)."""
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        for case in case_names:
+            calm_s, calm_v = warm_ours(case, quick, Path(d))
+            calm = dict(LAST)
+            wind_s, wind_v = warm_ours(case, quick, Path(d), WIND[case])
+            windy = dict(LAST)
+            rows.append({
+                "case": case, "disturbance": WIND[case], "warm_calm_s": calm_s, "warm_wind_s": wind_s,
+                "ratio": wind_s / calm_s, "verdict_calm": calm["verdict"], "verdict_wind": windy["verdict"],
+                "joint_calm_s": calm["timings"].get("joint_s", 0.0), "joint_wind_s": windy["timings"].get("joint_s", 0.0),
+                "methods_calm": {k: v["method"] for k, v in calm_v.items()},
+                "methods_wind": {k: v["method"] for k, v in wind_v.items()},
+            })  # fmt: skip
+    print(f"{'case':<11}{'D':>5} {'warm calm':>10} {'warm wind':>10} {'ratio':>6} {'joint calm':>11} "
+          f"{'joint wind':>11}  verdict calm -> wind")  # fmt: skip
+    for r in rows:
+        print(f"{r['case']:<11}{r['disturbance']:>5g} {r['warm_calm_s']:>9.2f}s {r['warm_wind_s']:>9.2f}s "
+              f"{r['ratio']:>5.1f}x {r['joint_calm_s']:>10.2f}s {r['joint_wind_s']:>10.2f}s  "
+              f"{r['verdict_calm']} -> {r['verdict_wind']}")  # fmt: skip
+    out = ROOT / "results" / ("feasibility-wind-quick.json" if quick else "feasibility-wind.json")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    cmd = "bench/feasibility.py --wind" + (" --quick" if quick else "")
+    out.write_text(json.dumps({"command": cmd, "quick": quick, "rows": rows}, indent=2))
+    print(f"wrote {out}")
 
 
 def warm_naive(case: str, quick: bool, data: Path, budget_s: float) -> dict[str, Any]:
@@ -435,7 +484,11 @@ def main() -> None:
     ap.add_argument("--impl", default="ours")
     ap.add_argument("--data")
     ap.add_argument("--cases", default="school-bus,corridor,half-plane,4d")
+    ap.add_argument("--wind", action="store_true", help="warm time calm vs with a disturbance")
     args = ap.parse_args()
+    if args.wind:
+        wind_costs(args.cases.split(","), args.quick)
+        return
     budget = args.naive_budget_s
     if budget is None:
         budget = 60.0 if args.quick else 30.0

@@ -58,7 +58,16 @@ OBJECTIVES = ("min_effort", "max_robustness", "earliest")
 
 def case(m: Mission, formula: Formula, objective: str, dense: int, repeat: int) -> dict[str, Any]:
     """One plan judged sampled, continuous and dense (module docstring)."""
-    attempt = plan_pieces([("s", formula)], m, check=formula, objective=objective, time_limit_s=20)
+    attempt = plan_pieces(
+        [("s", formula)],
+        m,
+        check=formula,
+        objective=objective,
+        time_limit_s=20,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
+    )
     if attempt.x is None:
         return {"case": objective, "status": attempt.status}
     prob, x = attempt.problem, attempt.x

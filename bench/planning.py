@@ -2,9 +2,10 @@
 
 Run:  .venv/bin/python bench/planning.py [--time-limit 60] [--repeat 1] [--only|--case NAME ...]
           [--no-stlpy] [--no-levels] [--levels-objective OBJ] [--stlpy-levels] [--out PATH]
+          [--no-conversation | --conversation-only]
 
 Cases: stlpy's six benchmark scenarios rewritten as our missions
-(``stl_preflight.plan.scenarios``) and the bundled missions ``corridor`` and
+(``bench/_support/scenarios.py``) and the bundled missions ``corridor`` and
 ``half-plane`` (their ``correct`` examples). Columns, one run, same machine:
 
 * ``ours``: our encoding (``plan/``), HiGHS, two phases, objective ``max_robustness``
@@ -24,6 +25,15 @@ Cases: stlpy's six benchmark scenarios rewritten as our missions
   ``[a, t')`` and ``r`` at ``t'``", so the left side is encoded once per pair of steps:
   O(T²) binaries; level 1 replaces it by ``G[0,b] l`` and ``F[a,b] r``). Our ``until``
   is O(T) (:mod:`stl_preflight.plan.encode`), so the rewrite has little to remove.
+
+* ``conversation`` (first table): per bundled mission and each of its examples expected
+  ``feasible``, the tool ``plan_mission`` with its default settings, warm (the process has
+  planned once before; the store is fresh): ``alone`` — no stored plan, the solver finds
+  a first plan and improves it for ``Settings.plan_improve_s``; ``after check`` — the store
+  holds the witness that ``check_feasibility``'s joint check stores (its
+  ``joint_feasibility``, run first and not timed), so the tool starts from it. Wall and
+  CPU seconds (the CPU figure is what a busy shared machine does not inflate), the
+  solver's status and gap; target: <= 5 s wall on an idle 2-core machine.
 
 Needs the dev extra (stlpy) and ``gurobipy`` (for the stlpy columns; without it those
 columns are skipped). Writes ``bench/results/planning.json`` and prints a table with the
@@ -49,10 +59,12 @@ sys.path.insert(0, str(ROOT))
 from stl_preflight.mission.loader import load_mission  # noqa: E402
 from stl_preflight.mission.model import Mission  # noqa: E402
 from stl_preflight.mission.resolve import parse_for_mission  # noqa: E402
-from stl_preflight.plan import scenarios  # noqa: E402
 from stl_preflight.plan.planner import plan_pieces, planning_steps  # noqa: E402
 from stl_preflight.plan.problem import build_problem  # noqa: E402
 from stl_preflight.stl.decompose import decompose  # noqa: E402
+
+sys.path.insert(0, str(ROOT / "bench"))  # bench/_support, also when imported from elsewhere
+from _support import scenarios  # noqa: E402
 
 MARGIN = 0.05
 
@@ -63,6 +75,86 @@ def cases() -> list[tuple[str, Mission, dict[str, Any]]]:
         m = load_mission(name)
         out.append((name, m, next(e.spec for e in m.examples if e.name == "correct")))
     return out
+
+
+TARGET_S = 5.0  # issue 13: a verified plan within this, warm, default settings
+
+
+def conversation(repeat: int) -> list[dict[str, Any]]:
+    """``plan_mission`` as a conversation calls it (see the module docstring)."""
+    from stl_preflight.config import Settings
+    from stl_preflight.plan.joint import joint_feasibility
+    from stl_preflight.store import Store
+    from stl_preflight.tools.planning import plan_mission
+
+    rows: list[dict[str, Any]] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        settings = Settings(data_dir=Path(tmp) / "warm")
+        warm = load_mission("half-plane")  # imports, HiGHS and the parser warmed once
+        plan_mission(warm.examples[0].spec, warm, settings=settings, pictures=False)
+        for name in ("corridor", "half-plane", "school-bus"):
+            m = load_mission(name)
+            for ex in (e for e in m.examples if e.expected == "feasible"):
+                print(f"… conversation {name}/{ex.name}", file=sys.stderr, flush=True)
+                row: dict[str, Any] = {"mission": name, "example": ex.name}
+                for key in ("alone", "after_check"):
+                    runs = []
+                    for i in range(repeat):
+                        data = Path(tmp) / f"{name}-{ex.name}-{key}-{i}"
+                        s = Settings(data_dir=data)
+                        store = Store(s.db_path)
+                        if key == "after_check":
+                            parsed = parse_for_mission(ex.spec, m)
+                            dec = decompose(parsed, 1)
+                            joint_feasibility(
+                                parsed,
+                                m,
+                                dec,
+                                settings=s,
+                                store=store,
+                                time_limit_s=s.joint_time_limit_s,
+                            )
+                        c0, t0 = time.process_time(), time.perf_counter()
+                        r = plan_mission(ex.spec, name, settings=s, store=store, pictures=False)
+                        runs.append(
+                            {
+                                "wall_s": time.perf_counter() - t0,
+                                "cpu_s": time.process_time() - c0,
+                                "status": r.status,
+                                "solver_status": r.solver.status,
+                                "gap": r.solver.gap,
+                                "objective": r.solver.objective,
+                                "from_stored": any(
+                                    "started from the stored plan" in n for n in r.notes
+                                ),
+                                "message": r.message,
+                            }
+                        )
+                    row[key] = min(runs, key=lambda x: x["wall_s"])
+                rows.append(row)
+    return rows
+
+
+def conversation_table(rows: list[dict[str, Any]]) -> str:
+    head = (
+        f"{'mission':11s} {'example':10s} | {'alone s':>7s} {'cpu':>5s} {'status':>9s} {'gap':>5s} "
+        f"| {'after check s':>13s} {'cpu':>5s} {'status':>9s} {'gap':>5s} {'start':>6s} | {'<= 5 s':>6s}"
+    )
+    lines = [head, "-" * len(head)]
+    for r in rows:
+        a, b = r["alone"], r["after_check"]
+
+        def gap(x: dict[str, Any]) -> str:
+            return "n/a" if x["gap"] is None else f"{100 * x['gap']:.0f}%"
+
+        ok = all(x["status"] == "planned" and x["wall_s"] <= TARGET_S for x in (a, b))
+        lines.append(
+            f"{r['mission']:11s} {r['example']:10s} | {a['wall_s']:7.2f} {a['cpu_s']:5.2f} "
+            f"{a['solver_status']:>9s} {gap(a):>5s} | {b['wall_s']:13.2f} {b['cpu_s']:5.2f} "
+            f"{b['solver_status']:>9s} {gap(b):>5s} {'stored' if b['from_stored'] else 'search':>6s} "
+            f"| {'yes' if ok else 'NO':>6s}"
+        )
+    return "\n".join(lines)
 
 
 def best(times: list[float]) -> float:
@@ -89,6 +181,7 @@ def ours(
             solver="highs",
             time_limit_s=limit,
             mip_gap=1e-4,
+            threads=0,
         )
         times.append(att.total_s)
         last = att
@@ -108,7 +201,8 @@ def ours(
 
 def _stlpy_model(m: Mission, spec: dict[str, Any], level: int | None) -> tuple[Any, float]:
     """stlpy's encoding of the original formula (``level=None``) or of a decomposition."""
-    from stl_preflight.plan.stlpy_bridge import stlpy_micp
+    from _support.stlpy_bridge import stlpy_micp
+
     from stl_preflight.stl.ast import And
 
     parsed = parse_for_mission(spec, m)
@@ -230,9 +324,27 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--out", default=None, help="results JSON (default bench/results/planning.json)"
     )
+    ap.add_argument(
+        "--no-conversation", action="store_true", help="skip the plan_mission conversation table"
+    )
+    ap.add_argument(
+        "--conversation-only", action="store_true", help="only the plan_mission conversation table"
+    )
     args = ap.parse_args(argv)
+    talk: list[dict[str, Any]] = []
+    if not args.no_conversation:
+        talk = conversation(args.repeat)
+        print(conversation_table(talk))
+        print(
+            "plan_mission, default settings, warm; wall and CPU seconds (best of --repeat); "
+            "alone: no stored plan; after check: check_feasibility's joint witness stored first; "
+            "start: the tool started from the stored plan or searched"
+        )
+        print(f"load average (1, 5, 15 min): {os.getloadavg()}", flush=True)
     rows: list[dict[str, Any]] = []
     for name, m, spec in cases():
+        if args.conversation_only:
+            break
         if args.only and name not in args.only:
             continue
         print(f"… {name}", file=sys.stderr, flush=True)
@@ -280,13 +392,16 @@ def main(argv: list[str] | None = None) -> int:
                 f"{sl['original']['binaries']:>5d}/{sl['L1']['binaries']:<6d}"
             )
     table = "\n".join(lines)
+    if args.conversation_only:
+        table = ""
     print(table)
     print(
         "seconds; ratio = stlpy+HiGHS / ours (same objective max robustness, margin 0.05); "
         f"ours/Gur = ours / stlpy+Gurobi; levels: our planner, objective {args.levels_objective}, "
         "orig/L1 = original / level-1 time; stlpy levels: stlpy's encoding, max robustness, HiGHS"
     )
-    out = Path(args.out) if args.out else ROOT / "bench" / "results" / "planning.json"
+    default = "planning-conversation.json" if args.conversation_only else "planning.json"
+    out = Path(args.out) if args.out else ROOT / "bench" / "results" / default
     out.parent.mkdir(parents=True, exist_ok=True)
     meta = {
         "python": platform.python_version(),
@@ -296,8 +411,13 @@ def main(argv: list[str] | None = None) -> int:
         "repeat": args.repeat,
         "margin": MARGIN,
         "levels_objective": args.levels_objective,
+        "load_average": os.getloadavg(),
     }
-    out.write_text(json.dumps({"meta": meta, "rows": rows, "table": table}, indent=1, default=str))
+    doc = {"meta": meta, "rows": rows, "table": table}
+    if talk:
+        doc["conversation"] = talk
+        doc["conversation_table"] = conversation_table(talk)
+    out.write_text(json.dumps(doc, indent=1, default=str))
     print(f"wrote {out}", file=sys.stderr)
     return 0
 

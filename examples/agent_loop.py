@@ -15,7 +15,7 @@ import sys
 
 import anyio
 
-from stl_preflight.agent.loop import anthropic_client, run_agent, server_session
+from stl_preflight.clients.agent import anthropic_client, run_agent, server_session
 
 
 async def main(command: str, mission: str) -> None:

@@ -113,8 +113,11 @@ class Settings:
     # joint check (check_feasibility plans the conjunction when every piece is feasible)
     joint_check: bool = True
     joint_time_limit_s: float = 20.0
-    # planning
+    # planning: plan_mission's default time limit (s); how long it improves the first plan
+    # (or the stored plan it starts from) before answering, unless optimal=True asks for a
+    # proven optimum (s; a conversation waits for it)
     plan_time_limit_s: float = 30.0
+    plan_improve_s: float = 2.0
     max_plan_variables: int = 100_000  # estimated MILP size refused beyond this (plan/budget.py)
     min_robustness_margin: float = 0.05
     solver_threads: int = (
@@ -141,6 +144,7 @@ class Settings:
     # and, as many, for flights waiting to land; how long a handshake-era confirmation
     # dialog may stay open, how long a one-time approval code for a real vehicle stays
     # valid, and the largest message a transport accepts
+    map_view: bool = True  # the MCP Apps map view (server/map_view.py); serve --no-apps
     server_workers: int = 2
     server_light_workers: int = 4
     confirm_timeout_s: float = 300.0

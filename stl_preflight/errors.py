@@ -7,7 +7,10 @@ is a bug.
 
 from __future__ import annotations
 
+import difflib
+import json
 import reprlib
+from collections.abc import Iterable
 
 #: the longest piece of an input that an error message repeats
 EXCERPT_CHARS = 60
@@ -33,6 +36,31 @@ def excerpt(value: object, limit: int = EXCERPT_CHARS) -> str:
     return text if len(text) <= 2 * limit else text[: 2 * limit] + "…"
 
 
+def did_you_mean(word: str, known: Iterable[str], *, cutoff: float = 0.6) -> str | None:
+    """The known name closest to ``word`` (difflib's ratio >= ``cutoff``), if any.
+
+    Case is ignored for the match (``GAOL`` → ``goal``); the known spelling is returned.
+    """
+    names = {str(k).lower(): str(k) for k in known}
+    close = difflib.get_close_matches(word.lower(), list(names), n=1, cutoff=cutoff)
+    return names[close[0]] if close else None
+
+
+def json_truncated(exc: json.JSONDecodeError) -> bool:
+    """Whether the JSON text stops before its value is complete (cut off, not mistyped).
+
+    ``json`` reports a cut-off text as an unterminated string (the end came inside one)
+    or as an error at the very end of the text (a missing ``,``/``}``/``]``/value there).
+    """
+    return exc.msg.startswith("Unterminated string") or not exc.doc[exc.pos :].strip()
+
+
+TRUNCATED_FIX = (
+    'send the whole text: it ends before the JSON is complete (every {, [ and " that '
+    "opens must close), e.g. re-read the file or re-send the full object"
+)
+
+
 class PreflightError(Exception):
     """Base class: an input or situation the caller can fix."""
 
@@ -53,7 +81,9 @@ class SpecError(PreflightError):
     """A spec that does not parse or names something that does not exist.
 
     ``position`` is a 0-based character offset into ``source`` (the text that failed:
-    the formula or one ``atomic_predicates`` entry, named by ``where``).
+    the formula or one ``atomic_predicates`` entry, named by ``where``). ``edits``, where
+    the fix is a change of that text, is the fix in machine-applicable form: ``(start, end,
+    replacement)`` spans of ``source``, applied together by :func:`apply_edits`.
     """
 
     def __init__(
@@ -66,11 +96,13 @@ class SpecError(PreflightError):
         fix: str | None = None,
         where: str = "stl_formula",
         code: str | None = None,
+        edits: tuple[tuple[int, int, str], ...] = (),
     ) -> None:
         self.source = source
         self.position = position
         self.expected = expected
         self.where = where
+        self.edits = edits
         super().__init__(message, fix=fix, code=code)
 
     def __str__(self) -> str:
@@ -87,6 +119,15 @@ class SpecError(PreflightError):
         if self.fix:
             lines.append(f"Fix: {self.fix}")
         return "\n".join(lines)
+
+
+def apply_edits(source: str, edits: tuple[tuple[int, int, str], ...]) -> str:
+    """``source`` with each ``(start, end, replacement)`` span replaced (spans must not
+    overlap; they are applied from the end so earlier offsets stay valid)."""
+    out = source
+    for start, end, text in sorted(edits, reverse=True):
+        out = out[:start] + text + out[end:]
+    return out
 
 
 def _window(source: str, position: int, width: int = 2 * EXCERPT_CHARS) -> tuple[str, int]:

@@ -64,6 +64,29 @@ def encode(value: Any) -> Any:
     raise TypeError(f"not JSON serialisable: {type(value).__name__}")
 
 
+#: decimals kept in results: a micrometre, a microsecond; below the solvers' feasibility
+#: tolerance (HiGHS 1e-7 on scaled rows) and far below any grid spacing (>= 1 cm)
+RESULT_DECIMALS = 6
+
+
+def rounded(value: Any, decimals: int = RESULT_DECIMALS) -> Any:
+    """A copy of JSON data with every finite float rounded to ``decimals`` decimal places.
+
+    A planner's robustness is a solver's floating-point answer: ``0.04999999999999982`` is
+    ``0.05`` to every digit the solver can justify, and the noise only misleads a reader
+    (or a model that repeats it). Decimal places, not significant digits, so large values
+    (Unix times, long distances) keep their precision. Non-float values are returned as
+    they are (the non-finite tokens of ``encode`` are strings).
+    """
+    if isinstance(value, float):
+        return round(value, decimals) if math.isfinite(value) else value
+    if isinstance(value, dict):
+        return {k: rounded(v, decimals) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [rounded(v, decimals) for v in value]
+    return value
+
+
 def dumps(value: Any, **kwargs: Any) -> str:
     """Strict JSON text of ``value`` (``allow_nan=False`` after ``encode``)."""
     return json.dumps(encode(value), allow_nan=False, **kwargs)

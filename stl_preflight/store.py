@@ -37,15 +37,18 @@ and start time, so a pid reused by a restarted server does not count as the old 
 **Not found** errors name the id asked for and nothing else: on a shared server a client
 must not learn other clients' ids from them.
 
-Record kinds and the fields other rooms rely on:
+Record kinds and the fields other packages rely on:
 
-* ``plan`` (id ``p-…``): ``spec`` (the raw spec dict), ``mission`` (the mission as a
-  dict), ``level``, ``verified`` (bool: the robustness monitor accepted it on the
-  original spec), ``robustness``, ``time_step_s``, ``waypoints`` (list of
-  ``{"t_s", "x", "y", ["z"], "vx", "vy", ["vz"]}``), ``solver`` (stats dict).
+* ``plan`` (id ``p-…``): the fields of :class:`stl_preflight.contracts.PlanRecord` (the
+  raw ``spec``, the ``mission`` as a dict, ``level``, ``verified``, ``robustness``,
+  ``time_step_s``, ``waypoints``, ``solver`` stats, ``key`` for later plans of the spec).
 * ``report`` (id ``r-…``): a feasibility report as a dict.
 * ``flight`` (id ``f-…``): ``plan_id``, ``backend``, ``status``, ``owner`` (``pid``,
   ``host`` of the process flying it), the post-flight check.
+
+One module past 500 lines on purpose: the store is one SQLite file with one locking and
+ownership discipline (writers across processes, owner checks by pid and start time), and
+splitting it would spread that discipline over files that must change together.
 """
 
 from __future__ import annotations

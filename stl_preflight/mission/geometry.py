@@ -44,7 +44,9 @@ from stl_preflight.stl.ast import (
     Until,
     Var,
     conj,
+    expr_vars,
     linear_form,
+    walk,
 )
 
 Bounds = tuple[float, float, float, float]
@@ -53,21 +55,30 @@ Bounds = tuple[float, float, float, float]
 GRID_2D = 200
 GRID_3D = 60
 
+POSITION_VARS = frozenset({"x", "y", "z"})
+"""The position state variables: a formula over these only is shown truly by a grid with
+velocities 0."""
+
 __all__ = [
+    "POSITION_VARS",
     "Bounds",
     "Grid",
+    "box_area",
     "box_bounds",
+    "expanded",
     "formula_box",
     "grid_for",
     "grid_over",
     "margin",
     "mask",
+    "position_only",
     "region_bounds",
     "region_formula",
     "region_formulas",
     "set_size",
     "set_size_fn",
     "stationary",
+    "xy_box",
 ]
 
 # --------------------------------------------------------------------------- region → formula
@@ -433,3 +444,39 @@ def region_bounds(
         float(ys[rows[0]] - hy),
         float(ys[rows[-1]] + hy),
     )
+
+
+# --------------------------------------------------------------------------- small box helpers
+
+
+def box_area(b: Bounds) -> float:
+    """Area of ``(xmin, xmax, ymin, ymax)``; 0 for an empty box."""
+    return max(0.0, b[1] - b[0]) * max(0.0, b[3] - b[2])
+
+
+def xy_box(f: Formula) -> Bounds | None:
+    """Finite x-y box of ``f`` if it is a conjunction of bounds on x and y only."""
+    box = formula_box(f)
+    if box is None or not set(box) <= {"x", "y"}:
+        return None
+    b = box_bounds(box)
+    return b if all(math.isfinite(v) for v in b) else None
+
+
+def position_only(f: Formula) -> bool:
+    """Every comparison in ``f`` reads only x, y, z: the grid (velocities 0) shows its true
+    set."""
+    preds = [g for g in walk(f) if isinstance(g, Predicate)]
+    return bool(preds) and all(
+        (expr_vars(p.lhs) | expr_vars(p.rhs)) <= POSITION_VARS for p in preds
+    )
+
+
+def expanded(ws: Workspace, factor: float) -> Workspace:
+    """``ws`` scaled by ``factor`` about its centre (every axis)."""
+
+    def grow(lo: float, hi: float) -> tuple[float, float]:
+        mid, half = (lo + hi) / 2, (hi - lo) / 2 * factor
+        return (mid - half, mid + half)
+
+    return Workspace(x=grow(*ws.x), y=grow(*ws.y), z=None if ws.z is None else grow(*ws.z))

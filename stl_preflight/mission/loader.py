@@ -3,7 +3,8 @@
 ``load_mission("school-bus")`` (case-insensitive; ``-`` and ``_`` are interchangeable),
 ``load_mission("my/map.yaml")``, ``load_mission('{"name": ...}')``,
 ``load_mission({...})``. Validation problems become one ``MissionError`` whose text lists
-each problem as ``field.path: message`` with a fix, so an LLM can repair the object.
+each problem as ``field.path: message`` with a fix, so an LLM can repair the object
+(:mod:`.validation_errors` writes it).
 
 YAML is read with a safe loader that keeps ``8:30`` a string (plain YAML 1.1 would read
 it as the sexagesimal integer 510), because clock times are written that way.
@@ -36,8 +37,15 @@ import yaml
 from pydantic import ValidationError
 
 from stl_preflight.config import InputLimits, Settings
-from stl_preflight.errors import BudgetError, MissionError, excerpt
+from stl_preflight.errors import (
+    TRUNCATED_FIX,
+    BudgetError,
+    MissionError,
+    excerpt,
+    json_truncated,
+)
 from stl_preflight.mission.model import Mission
+from stl_preflight.mission.validation_errors import format_validation
 
 _SUFFIXES = (".yaml", ".yml", ".json")
 
@@ -131,6 +139,14 @@ def _parse_text(text: str, source: str, limits: InputLimits) -> Any:
             json_error = exc
         except RecursionError:
             raise _too_deep(source, "hundreds of", limits) from None
+    if json_error is not None and json_truncated(json_error):
+        raise MissionError(
+            f"{source} is truncated: its JSON ends before the mission object is complete "
+            f"({json_error.msg} at line {json_error.lineno} column {json_error.colno}, "
+            f"the end of the text)",
+            fix=TRUNCATED_FIX,
+            code="mission_syntax",
+        )
     _yaml_depth_ok(text, source, limits)
     try:
         return yaml.load(text, Loader=_Loader)
@@ -189,104 +205,6 @@ def bundled_missions() -> list[Mission]:
     return [_load_bundled(name) for name in bundled_names()]
 
 
-# --------------------------------------------------------------------------- validation
-
-
-def _fix_for(error: Mapping[str, Any]) -> str:
-    kind = str(error.get("type", ""))
-    if kind == "missing":
-        return "add this field"
-    if kind == "extra_forbidden":
-        return "remove this field (or check its spelling against the mission schema)"
-    if kind.startswith(("float", "int")):
-        return "give a number"
-    if kind.startswith(("tuple", "list")):
-        return "give a list, e.g. [xmin, xmax] or [[a, b], ...]"
-    if kind == "literal_error":
-        expected = error.get("ctx", {}).get("expected")
-        return f"use one of {expected}" if expected else "use one of the allowed values"
-    if kind == "finite_number":
-        return "give a finite number (not NaN or Infinity)"
-    if kind in ("greater_than", "greater_than_equal"):
-        limit = error.get("ctx", {}).get("ge", error.get("ctx", {}).get("gt"))
-        return (
-            f"give a larger value (at least {limit})" if limit else "give a larger (positive) value"
-        )
-    if kind in ("less_than", "less_than_equal"):
-        limit = error.get("ctx", {}).get("le", error.get("ctx", {}).get("lt"))
-        return (
-            f"give a smaller value (at most {limit})"
-            if limit is not None
-            else "give a smaller value"
-        )
-    if kind == "string_too_long":
-        return "give a shorter text"
-    if kind == "too_long":
-        limit = error.get("ctx", {}).get("max_length")
-        return f"give at most {limit} items" if limit is not None else "give fewer items"
-    if kind == "string_pattern_mismatch":
-        return "use a name made of letters, digits and _ that starts with a letter or _ (e.g. o1, goal_a)"
-    if kind.startswith("string"):
-        return "give a text value (quote it in YAML, e.g. '08:30')"
-    if kind in ("dict_type", "model_type", "model_attributes_type"):
-        return "give an object (mapping) here"
-    return "correct this value (see the mission schema: stl-preflight --schema)"
-
-
-def _label(value: object) -> str:
-    """A key or name as it appears in an error location: short, whatever the input."""
-    text = str(value)
-    return text if len(text) <= 40 else excerpt(text, 40)
-
-
-def _location(loc: tuple[Any, ...], data: Any) -> str:
-    """``('regions', 2, 'box')`` → ``regions[2] (o1).box`` using the region's name if it has one."""
-    parts: list[str] = []
-    node = data
-    for item in loc:
-        if isinstance(item, int):
-            label = f"[{item}]"
-            if isinstance(node, list | tuple) and 0 <= item < len(node):
-                node = node[item]
-                if isinstance(node, Mapping) and isinstance(node.get("name"), str):
-                    label += f" ({_label(node['name'])})"
-            else:
-                node = None
-            parts.append(label)
-        else:
-            parts.append(("." if parts else "") + _label(item))
-            node = node.get(item) if isinstance(node, Mapping) else None
-    return "".join(parts) or "(mission)"
-
-
-#: problems listed in one validation error (the rest are counted)
-_MAX_PROBLEMS = 20
-
-
-def _format_validation(exc: ValidationError, data: Any, source: str) -> MissionError:
-    lines = [f"{source} is not a valid mission ({exc.error_count()} problem(s)):"]
-    fixes: list[str] = []
-    errors = exc.errors(include_input=False, include_url=False)
-    for error in errors[:_MAX_PROBLEMS]:
-        loc = tuple(
-            x for x in error["loc"] if not (isinstance(x, str) and x.startswith("function-"))
-        )
-        msg = str(error["msg"]).removeprefix("Value error, ")
-        fix = _fix_for(error) if error["type"] != "value_error" else ""
-        where = _location(loc, data)
-        lines.append(f"- {where}: {msg}" + (f" (fix: {fix})" if fix else ""))
-        if fix:
-            fixes.append(f"{where}: {fix}")
-    if len(errors) > _MAX_PROBLEMS:
-        lines.append(f"- … and {len(errors) - _MAX_PROBLEMS} more")
-    return MissionError(
-        "\n".join(lines),
-        fix="correct the fields listed above and send the whole mission again; "
-        "`stl-preflight --schema` prints the mission JSON schema",
-        code="mission_invalid",
-    )
-
-
 def _nesting_depth(data: Any, limit: int) -> int:
     """Depth of nested mappings and lists in ``data`` (iterative; stops past ``limit``)."""
     deepest = 0
@@ -336,7 +254,7 @@ def _validate(data: Any, source: str, limits: InputLimits) -> Mission:
     try:
         return Mission.model_validate(dict(data))
     except ValidationError as exc:
-        raise _format_validation(exc, data, source) from None
+        raise format_validation(exc, data, source) from None
 
 
 # --------------------------------------------------------------------------- entry point

@@ -18,16 +18,29 @@ instead of failing later without one.
 
 from __future__ import annotations
 
+import math
 import re
 from collections import Counter
+from collections.abc import Mapping
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from stl_preflight.errors import MissionError
 
 VehicleModel = Literal[
     "single_integrator", "double_integrator", "single_integrator_3d", "double_integrator_3d"
 ]
 Role = Literal["obstacle", "goal", "area", "start", "zone"]
+#: what a role does: only obstacle changes what is checked; the others name what a region
+#: is for (map colours, summaries, the translation prompt), and the spec decides the rest
+ROLE_MEANINGS = (
+    "obstacle: a map hazard, avoided by every check and plan while active, whatever the "
+    "spec says; goal, area, start, zone: labels only (a goal is a place to reach, an area "
+    "or zone a place to stay in or pass through, start the take-off pad) that colour the "
+    "map and tell the reader what the region is for; the spec alone says what to do with "
+    "them, e.g. F[0,20] g1 to reach a goal, G[0,20] r1 to stay in an area"
+)
 
 _CLOCK = re.compile(r"^([01]?\d|2[0-3]):([0-5]\d)$")
 
@@ -100,6 +113,12 @@ class Vehicle(_Model):
     person means by "1 m/s"; the vertical component of a 3-D vehicle is bounded on its own
     by the same number. ``per_axis``: each component on its own, ``|vx|, |vy| <= max_speed``
     (a box, so a diagonal flight may go ``sqrt(2)`` times faster).
+
+    ``disturbance`` bounds the wind (the horizontal norm of an input added to the vehicle's
+    own: m/s on the velocity of a single integrator, m/s² on the acceleration of a double
+    one) and ``tracking_error_m`` how far the flown path may stray from a plan; both 0 by
+    default (calm air, perfect tracking: every answer as without them). See
+    :mod:`stl_preflight.mission.wind`.
     """
 
     model: VehicleModel = "double_integrator"
@@ -126,6 +145,22 @@ class Vehicle(_Model):
     )
     flight_altitude_m: float = Field(
         1.0, gt=0, le=MAX_COORD_M, description="flight altitude of a 2-D mission, m"
+    )
+    disturbance: float = Field(
+        0.0,
+        ge=0,
+        le=MAX_RATE,
+        description="bound on the wind / unmodelled input, a horizontal norm: m/s added to the "
+        "velocity for single integrators, m/s^2 added to the acceleration for double "
+        "integrators (default 0: calm air). Verdicts then mean 'a controller wins against every "
+        "disturbance up to this bound'",
+    )
+    tracking_error_m: float = Field(
+        0.0,
+        ge=0,
+        le=MAX_COORD_M,
+        description="how far the vehicle may stray from a plan, m (default 0); plans keep this "
+        "much (plus what the disturbance can push) from every region boundary",
     )
 
     @property
@@ -183,7 +218,7 @@ class Region(_Model):
     """
 
     name: str = Field(pattern=r"^[A-Za-z_][A-Za-z0-9_]*$", max_length=100)
-    role: Role = "area"
+    role: Role = Field("area", description=ROLE_MEANINGS)
     box: tuple[float, ...] | None = None
     polygon: tuple[tuple[float, float], ...] | None = Field(
         None, max_length=MAX_POLYGON_VERTICES, description="convex polygon [[x, y], ...]"
@@ -362,3 +397,45 @@ class Mission(_Model):
 
     def obstacles(self) -> tuple[Region, ...]:
         return tuple(r for r in self.regions if r.role == "obstacle")
+
+    def start_with(self, override: Mapping[str, float] | None = None) -> dict[str, float]:
+        """The start state (every state variable; unspecified velocities 0) with the
+        variables in ``override`` replaced; a ``MissionError`` if the result leaves the
+        workspace or exceeds ``max_speed`` (per axis, and as a horizontal norm under
+        ``speed_limit: norm``)."""
+        names = self.state_vars
+        x0 = self.start.as_dict(names)
+        for key, value in (override or {}).items():
+            if key not in names:
+                raise MissionError(
+                    f"start variable {key!r} is not a state of this vehicle",
+                    fix=f"use the state variables {', '.join(names)}",
+                    code="bad_start",
+                )
+            x0[key] = float(value)
+        ws = self.workspace
+        for axis in ("x", "y", "z"):
+            bounds = getattr(ws, axis)
+            if axis in x0 and bounds is not None and not bounds[0] <= x0[axis] <= bounds[1]:
+                raise MissionError(
+                    f"the start {axis}={x0[axis]:g} is outside the workspace {axis} in [{bounds[0]:g}, {bounds[1]:g}]",
+                    fix=f"give a start with {bounds[0]:g} <= {axis} <= {bounds[1]:g}",
+                    code="start_outside_workspace",
+                )
+        vmax = self.vehicle.max_speed
+        for v in ("vx", "vy", "vz"):
+            if v in x0 and abs(x0[v]) > vmax + 1e-9:
+                raise MissionError(
+                    f"the start velocity {v}={x0[v]:g} exceeds the vehicle's max_speed {vmax:g}",
+                    fix=f"give |{v}| <= {vmax:g}",
+                    code="bad_start",
+                )
+        speed = math.hypot(x0.get("vx", 0.0), x0.get("vy", 0.0))
+        if self.vehicle.speed_limit == "norm" and speed > vmax + 1e-9:
+            raise MissionError(
+                f"the start's horizontal speed sqrt(vx^2 + vy^2) = {speed:g} exceeds the vehicle's "
+                f"max_speed {vmax:g} (speed_limit: norm)",
+                fix=f"give a start velocity with sqrt(vx^2 + vy^2) <= {vmax:g}",
+                code="bad_start",
+            )
+        return x0

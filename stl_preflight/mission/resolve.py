@@ -28,7 +28,7 @@ def parse_for_mission(
     limits: InputLimits | None = None,
 ) -> Spec:
     """``spec`` (the paper's JSON as a dict or text, or an already parsed ``Spec``) parsed
-    with the mission's regions and state variables, within ``limits`` (default
+    with the mission's regions, state variables and time step, within ``limits`` (default
     ``InputLimits()``). Raises ``SpecError`` (bad spec), ``MissionError`` (bad mission) or
     ``SpecBudgetError`` (beyond the limits)."""
     from stl_preflight.stl.parser import parse_spec
@@ -36,7 +36,13 @@ def parse_for_mission(
     if isinstance(spec, Spec):
         return spec
     m = load_mission(mission)
-    return parse_spec(spec, regions=region_formulas(m), state_vars=m.state_vars, limits=limits)
+    return parse_spec(
+        spec,
+        regions=region_formulas(m),
+        state_vars=m.state_vars,
+        limits=limits,
+        time_step_s=m.time_step_s,  # converts [0, 5 s] bounds; X is one step in seconds
+    )
 
 
 def interval_steps(interval: Interval, spec: Spec, mission: Mission) -> tuple[int, int]:

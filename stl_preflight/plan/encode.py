@@ -25,6 +25,14 @@ batch of times ``ts`` under a batch of literals ``lits`` (``-1``: required outri
   ``[t, t']``; ``Σ s_t' >= lit``;
 * ``R`` (the dual of ``U``, from ``¬U``): for every ``t'``, ``L(r, t') + h_t' >= lit``
   with the prefix-or ``h_t' <= h_{t'-1} + L(l, t')``.
+* past time (:mod:`.nnf`), the same clauses looking back from ``t``, with the offsets
+  that reach before step 0 dropped: ``H`` like ``G`` and ``O`` like ``F`` over the times
+  ``t − lo .. t − hi``; ``l S r``: ``s_j <= L(r, t − j·step)``, ``s_j <= g_j`` with the
+  chain ``g_1 <= L(l, t)``, ``g_j <= g_{j−1}``, ``g_j <= L(l, t − (j−1)·step)`` ("``l``
+  at the mission steps of ``(t − j·step, t]``"; for its state part ``g_j <= L(span,
+  t − j·step)``: on the path), ``Σ s_j >= lit``; its dual ``T`` (from ``¬S``):
+  ``L(r, t − j·step) + h_j >= lit`` with ``h_0 = 0`` and ``h_j <= h_{j−1} +
+  L(l, t − (j−1)·step)``.
 
 ``L(node, t)`` is the hash-consed literal of ``node`` at ``t`` (one per distinct
 (subformula, time), shared by every parent: ``G[0,T] F[0,5] p`` needs ``T + 6`` binaries,
@@ -32,12 +40,15 @@ not ``6(T + 1)``). A literal only has to be binary when a disjunction counts it;
 others are continuous in [0, 1] (they are forced to 1 exactly when a parent needs them).
 Required nodes are encoded once per time (re-requests are skipped). Window offsets past
 the last planning step are never materialised (the flight ends there).
+
+Just past 500 lines on purpose: ``Encoder`` is one class that encodes every node kind of
+:mod:`.nnf` through one literal memo (one literal per subformula and time, above).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -51,7 +62,8 @@ IntArray = NDArray[np.int64]
 Array = NDArray[np.float64]
 
 _EMPTY = np.zeros(0, dtype=np.int64)
-_COUNTED = frozenset({"or", "F", "U", "R", "true", "false"})
+_COUNTED = frozenset({"or", "F", "U", "R", "O", "S", "T", "true", "false"})
+_PAST = frozenset({"O", "H", "S", "T"})
 
 
 @dataclass
@@ -114,7 +126,7 @@ class Encoder:
             if upgrade.size:
                 self.builder.make_binary(arr[upgrade])
                 isb[upgrade] = True
-        return arr[ts]
+        return cast("IntArray", arr[ts])
 
     def _rows(
         self,
@@ -179,6 +191,9 @@ class Encoder:
                     return
             cols = np.stack([self.literal(c, ts, binary=True) for c in node.args], axis=1)
             self._at_least(cols, np.ones(cols.shape, dtype=bool), lits)
+            return
+        if kind in _PAST:
+            self._past(node, ts, lits)
             return
         last = min(node.hi, self.horizon - int(ts.min()))  # later offsets are never valid
         offs = np.arange(node.lo, last + 1, node.step, dtype=np.int64)
@@ -312,6 +327,114 @@ class Encoder:
         row = np.concatenate([np.arange(kw), np.arange(kw), np.nonzero(cond)[0]])
         col = np.concatenate([r_lit[wi, wj], h[wi, wj], lits[wi][cond]])
         val = np.concatenate([np.ones(kw), np.ones(kw), -np.ones(int(cond.sum()))])
+        self._rows(row, col, val, kw, np.where(cond, 0.0, 1.0), INF)
+
+    # ------------------------------------------------------------------ past time
+    def _back(self, node: Node, ts: IntArray) -> tuple[IntArray, NDArray[np.bool_], IntArray]:
+        """Look-back offsets ``j·step`` (j = 0..hi/step) at each time: ``t − j·step``, mask >= 0."""
+        j_count = min(node.hi, int(ts.max())) // node.step + 1
+        offs = np.arange(j_count, dtype=np.int64) * node.step
+        times = ts[:, None] - offs[None, :]
+        return times, times >= 0, offs
+
+    def _past(self, node: Node, ts: IntArray, lits: IntArray) -> None:
+        kind = node.kind
+        times, valid, offs = self._back(node, ts)
+        window = valid & (offs[None, :] >= node.lo)
+        if kind == "H":
+            child = node.args[0]
+            self.enc(child, times[window], np.broadcast_to(lits[:, None], times.shape)[window])
+            return
+        if kind == "O":
+            child = node.args[0]
+            safe = np.where(window, times, 0)
+            self.literal(child, times[window], binary=True)
+            self._at_least(self._lit[child.uid][safe], window, lits)
+            return
+        if kind == "S":
+            self._since(node, times, valid, window, lits)
+            return
+        self._trigger(node, times, valid, window, lits)
+
+    def _since(
+        self,
+        node: Node,
+        times: IntArray,
+        valid: NDArray[np.bool_],
+        window: NDArray[np.bool_],
+        lits: IntArray,
+    ) -> None:
+        left, right = node.args[:2]
+        span = node.args[2] if len(node.args) > 2 else None  # left over one mission step
+        safe = np.where(valid, times, 0)
+        # g[i, j] (j >= 1): left held on (t_i − j·step, t_i]; column 0 is unused (nothing)
+        g = np.full(times.shape, -1, dtype=np.int64)
+        chain = valid.copy()
+        chain[:, 0] = False
+        g[chain] = self.builder.add_cols(int(chain.sum()), 0.0, 1.0)
+        # g[i, j] <= L(left, t_i − (j − 1)·step): the sample just after t' (all but the
+        # first one covered by the spans when left is a state formula)
+        at = chain.copy()
+        if span is not None and left.state:
+            at[:, 2:] = False
+        prev = np.zeros(times.shape, dtype=np.int64)
+        prev[:, 1:] = safe[:, :-1]
+        self.literal(left, prev[at], binary=False)
+        self._le(g[at], self._lit[left.uid][prev[at]])
+        if span is not None:  # g[i, j] <= L(span, t_i − j·step): on the path of that step
+            self.literal(span, times[chain], binary=False)
+            self._le(g[chain], self._lit[span.uid][times[chain]])
+        link = chain.copy()
+        link[:, 1] = False  # g[i, j] <= g[i, j − 1] for j >= 2
+        shifted = np.zeros(times.shape, dtype=np.int64)
+        shifted[:, 1:] = g[:, :-1]
+        self._le(g[link], shifted[link])
+        s = np.full(times.shape, -1, dtype=np.int64)
+        s[window] = self.builder.add_cols(int(window.sum()), 0.0, 1.0, binary=True)
+        self.literal(right, times[window], binary=False)
+        r_lit = self._lit[right.uid][safe]
+        self._le(s[window], r_lit[window])  # s <= L(right, t')
+        later = window & chain
+        self._le(s[later], g[later])  # s <= g(t') for t' < t
+        self._at_least(np.where(window, s, 0), window, lits)
+
+    def _trigger(
+        self,
+        node: Node,
+        times: IntArray,
+        valid: NDArray[np.bool_],
+        window: NDArray[np.bool_],
+        lits: IntArray,
+    ) -> None:
+        left, right = node.args  # already negated: r(t') or left somewhere in (t', t]
+        safe = np.where(valid, times, 0)
+        chain = valid.copy()
+        chain[:, 0] = False
+        h = np.full(times.shape, -1, dtype=np.int64)
+        h[chain] = self.builder.add_cols(int(chain.sum()), 0.0, 1.0)
+        prev = np.zeros(times.shape, dtype=np.int64)
+        prev[:, 1:] = safe[:, :-1]
+        self.literal(left, prev[chain], binary=True)
+        l_lit = self._lit[left.uid][prev]
+        # h[i, 1] <= L(left, t_i); h[i, j] <= h[i, j − 1] + L(left, t_i − (j − 1)·step)
+        vi, vj = np.nonzero(chain)
+        k = vi.size
+        first = vj == 1
+        before = np.where(first, -1, h[vi, np.maximum(vj - 1, 0)])
+        row = np.concatenate([np.arange(k), np.arange(k), np.nonzero(~first)[0]])
+        col = np.concatenate([h[vi, vj], l_lit[vi, vj], before[~first]])
+        val = np.concatenate([np.ones(k), -np.ones(k), -np.ones(int((~first).sum()))])
+        self._rows(row, col, val, k, -INF, 0.0)
+        # every t' of the window: L(right, t') + h(t') >= lit (h = 0 at t' = t)
+        self.literal(right, times[window], binary=True)
+        r_lit = self._lit[right.uid][safe]
+        wi, wj = np.nonzero(window)
+        kw = wi.size
+        has_h = wj >= 1
+        cond = lits[wi] >= 0
+        row = np.concatenate([np.arange(kw), np.nonzero(has_h)[0], np.nonzero(cond)[0]])
+        col = np.concatenate([r_lit[wi, wj], h[wi, wj][has_h], lits[wi][cond]])
+        val = np.concatenate([np.ones(kw), np.ones(int(has_h.sum())), -np.ones(int(cond.sum()))])
         self._rows(row, col, val, kw, np.where(cond, 0.0, 1.0), INF)
 
     # ------------------------------------------------------------------ predicates

@@ -30,44 +30,24 @@ from __future__ import annotations
 import time
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
-from pydantic import BaseModel, Field
 
 from stl_preflight.config import Settings
+from stl_preflight.contracts.joint import JointResult, JointStatus
 from stl_preflight.errors import BudgetError
 from stl_preflight.mission.loader import load_mission
 from stl_preflight.mission.model import Mission
 from stl_preflight.mission.resolve import parse_for_mission
 from stl_preflight.plan.budget import BuildClock
-from stl_preflight.plan.planner import Attempt, plan_record, planning_steps, verify
+from stl_preflight.plan.planner import Attempt, plan_key, plan_record, planning_steps, verify
 from stl_preflight.plan.problem import PlanProblem, build_problem
 from stl_preflight.plan.solve import SolveReport, solve_model
 from stl_preflight.stl.ast import Spec
 from stl_preflight.stl.decompose import Decomposition
 from stl_preflight.stl.printer import to_spec_dict
 from stl_preflight.store import Store
-
-JointStatus = Literal["feasible", "infeasible", "unknown"]
-
-
-class JointResult(BaseModel):
-    """The verdict of the joint check."""
-
-    status: JointStatus
-    plan_id: str | None = Field(None, description="the witness plan (feasible only)")
-    conflict_ids: list[str] = Field(
-        default_factory=list, description="minimal conflicting subformula IDs"
-    )
-    minimal: bool = Field(
-        False, description="conflict_ids proven irreducible (every re-solve finished)"
-    )
-    message: str
-    robustness: float | None = None
-    time_s: float = 0.0
-    solves: int = 0
-    notes: list[str] = Field(default_factory=list)
 
 
 def _raw(spec: Spec | Mapping[str, Any] | str, parsed: Spec) -> dict[str, Any]:
@@ -81,12 +61,13 @@ def joint_feasibility(
     mission: Mission | Mapping[str, Any] | str | Path,
     decomposition: Decomposition,
     *,
-    settings: Settings | None = None,
+    settings: Settings,
     store: Store | None = None,
-    time_limit_s: float = 30.0,
+    time_limit_s: float,
 ) -> JointResult:
-    """Plan the conjunction of ``decomposition``'s pieces (see the module docstring)."""
-    settings = settings or Settings()
+    """Plan the conjunction of ``decomposition``'s pieces (see the module docstring).
+
+    ``time_limit_s``: the tools pass ``settings.joint_time_limit_s``."""
     t0 = time.perf_counter()
     m = load_mission(mission)
     parsed = parse_for_mission(spec, m)
@@ -113,7 +94,11 @@ def joint_feasibility(
             model = model.with_col_bounds(cols, vals, vals)
         model = model.with_cost(np.zeros(model.num_cols))
         rep = solve_model(
-            model, solver="highs", time_limit_s=max(limit, 0.05), threads=settings.solver_threads
+            model,
+            solver="highs",
+            time_limit_s=max(limit, 0.05),
+            mip_gap=settings.plan_mip_gap,
+            threads=settings.solver_threads,
         )
         solves += 1
         last[:] = [rep]
@@ -161,11 +146,17 @@ def joint_feasibility(
                     level=decomposition.level,
                     objective="feasibility",
                     steps=steps,
+                    key=plan_key(parsed, m, margin=margin, substeps=1),
                 )
-                plan_id = plans.put("plan", record)
+                plan_id = plans.put("plan", record.model_dump())
                 return done(
                     "feasible",
-                    f"the pieces {', '.join(ids)} hold together: plan {plan_id} satisfies the original spec "
+                    (
+                        f"the pieces {', '.join(ids)} hold together"
+                        if len(ids) > 1
+                        else f"piece {ids[0]} holds on its own"
+                    )
+                    + f": plan {plan_id} satisfies the original spec "
                     f"(robustness {rho:.3g})",
                     plan_id=plan_id,
                     robustness=rho,

@@ -14,6 +14,15 @@ subformulas share one ``uid`` and the encoder shares their binaries. Node kinds:
   (from ``¬U``: at every ``t'`` of the window, ``right(t')`` or ``left`` at some step of
   ``[t, t']``; the children of ``R`` are already negated).
 
+* past time, over look-back offsets (the node at ``t`` reads ``t − lo, t − lo − step,
+  …, t − hi``; offsets before step 0 drop out, :mod:`stl_preflight.stl.robustness`): ``O``
+  (once, like ``F``), ``H`` (historically, like ``G``), ``S`` (``left S right``: right
+  at some ``t' = t − j·step`` of the window, left at the mission steps of ``(t', t]``)
+  and its dual ``T`` (trigger, from ``¬S``: at every ``t'`` of the window, ``right(t')``
+  or ``left`` at some step of ``(t', t]``; children already negated). ``¬O = H¬``,
+  ``¬H = O¬``. The state part of an ``H`` body and of an ``S``'s left side holds on the
+  continuous path like that of ``G`` and ``U``.
+
 Time windows are intersected with the flight ``[0, horizon_steps]`` (an empty ``F``/``U``
 is ``false``, an empty ``G``/``R`` ``true``). The state part of a ``G`` body and of a
 ``U``'s left side must hold on the continuous path: :meth:`NNFBuilder.held` rewrites it
@@ -23,15 +32,26 @@ Temporal subformulas (and an ``or`` that mixes them with state formulas) are rea
 mission samples, as are ``F`` and the right side of ``U``. Negations (``F ¬φ`` from
 ``¬G φ``, ``R`` from ``¬U``) are met at a sample, which implies them on the path.
 
+The outer (relaxed) model, ``continuous`` off, must contain every plan the path
+semantics accepts: a state left side of ``U``/``S`` is judged on the path, so its
+negation in ``R``/``T`` may be met only between samples, where that model cannot look;
+there ``R``/``T`` drop it (``R`` holds, ``T`` keeps ``right`` at ``t`` when the window
+starts at 0) rather than require it at a sample.
+
 Negation is pushed to the predicates: ``¬(a·x <= b)`` is ``−a·x <= −b`` (robustness
 ``a·x − b``, exactly the negated robustness), ``¬(p == q)`` is ``p < q ∨ p > q``.
 Nonlinear predicates get an *inner* polyhedral approximation (see :mod:`.nonlinear`).
+
+One module past 500 lines on purpose: ``NNFBuilder`` is one hash-consing builder whose
+simplifications (constant folding, flattening, window clipping, the continuous-path
+rewrite of held state parts) must all see the same interning table to share nodes.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
@@ -45,21 +65,30 @@ from stl_preflight.stl.ast import (
     BoolConst,
     Eventually,
     Formula,
+    Historically,
     Not,
+    Once,
     Or,
     Predicate,
     Ref,
+    Since,
     TimeUnit,
     Until,
     linear_form,
+    past_steps,
 )
+
+FutureKind = Literal["G", "F", "U", "R"]
+PastKind = Literal["O", "H", "S", "T"]
+NodeKind = Literal["lin", "true", "false", "and", "or", FutureKind, PastKind]
+"""The node kinds of the module docstring (``R``/``T``: the duals of ``U``/``S``)."""
 
 
 @dataclass(frozen=True, eq=False)
 class Node:
     """An interned NNF node (compare by identity; ``uid`` indexes the encoder's memo)."""
 
-    kind: str
+    kind: NodeKind
     uid: int
     args: tuple[Node, ...] = ()
     lo: int = 0
@@ -105,7 +134,7 @@ class NNFBuilder:
     _held: dict[int, Node] = field(default_factory=dict)
 
     # ------------------------------------------------------------------ interning
-    def _node(self, kind: str, **fields: object) -> Node:
+    def _node(self, kind: NodeKind, **fields: object) -> Node:
         args = fields.get("args", ())
         key = (
             kind,
@@ -123,10 +152,6 @@ class NNFBuilder:
             hit = Node(kind=kind, uid=len(self._table), **fields)  # type: ignore[arg-type]
             self._table[key] = hit
         return hit
-
-    @property
-    def num_nodes(self) -> int:
-        return len(self._table)
 
     def true(self) -> Node:
         return self._node("true")
@@ -172,7 +197,7 @@ class NNFBuilder:
             return flat[0]
         return self._node("or", args=tuple(flat))
 
-    def temporal(self, kind: str, lo: int, hi: int, *args: Node) -> Node:
+    def temporal(self, kind: FutureKind, lo: int, hi: int, *args: Node) -> Node:
         """``kind[lo, hi]`` over mission steps, clipped to the flight ``[0, horizon_steps]``.
 
         The window is intersected with ``[0, H]`` (no offset past the horizon can be met):
@@ -198,6 +223,10 @@ class NNFBuilder:
                 return arg
             return self._node(kind, args=(arg,), lo=lo * s, hi=hi * s, step=s)
         left, right = args
+        if kind == "R" and not self.continuous and is_state(left):
+            # as for T (:meth:`past`): the negated state left side of ¬U may be met only
+            # between samples; the outer model must not require it at a sample
+            return self.true()
         if kind == "U" and left.kind == "true":
             return self.temporal("F", lo, hi, right)
         if kind == "R" and left.kind == "false":
@@ -208,6 +237,65 @@ class NNFBuilder:
                 span = self._over(0, s - 1, self.held(state))
                 return self._node("U", args=(left, right, span), lo=lo * s, hi=hi * s, step=s)
         return self._node(kind, args=(left, right), lo=lo * s, hi=hi * s, step=s)
+
+    def past(self, kind: PastKind, lo: int, hi: int | None, *args: Node) -> Node:
+        """Past-time ``kind[lo, hi]`` (``O``, ``H``, ``S``, ``T``) over look-back mission steps.
+
+        ``hi`` None (an omitted interval) and any ``hi`` past the horizon read back to step
+        0: no node is evaluated after the horizon, so ``hi = horizon_steps`` already reaches
+        the start. A window that starts after the horizon is empty at every step: ``O``/``S``
+        fail, ``H``/``T`` hold. Offsets before step 0 are dropped by the encoder.
+        """
+        s = self.substeps
+        hi = self.horizon_steps if hi is None else min(hi, self.horizon_steps)
+        if lo > hi:
+            return self.true() if kind in ("H", "T") else self.false()
+        if kind in ("O", "H"):
+            (arg,) = args
+            if arg.kind in ("true", "false") or lo == hi == 0:
+                return arg
+            if kind == "O":
+                return self._node("O", args=(arg,), lo=lo * s, hi=hi * s, step=s)
+            return self._historically(lo, hi, arg)
+        left, right = args
+        if kind == "T" and not self.continuous and is_state(left):
+            # A state left side is judged on the path (the monitor's gaps), so its negation
+            # may be met between samples, where the outer (relaxed) model cannot see it:
+            # drop it (T with left ``true``) so that the relaxation stays implied by every
+            # accepted plan. What remains is the window's t' = t: ``right`` at t if lo = 0.
+            return right if lo == 0 else self.true()
+        if kind == "S" and left.kind == "true":
+            return self.past("O", lo, hi, right)
+        if kind == "T" and left.kind == "false":
+            return self.past("H", lo, hi, right)
+        if kind == "S" and self.continuous:
+            state, _ = self._split(left)
+            if state is not None:  # left over the planning segments of each mission step
+                span = self._over(0, s - 1, self.held(state))
+                return self._node("S", args=(left, right, span), lo=lo * s, hi=hi * s, step=s)
+        return self._node(kind, args=(left, right), lo=lo * s, hi=hi * s, step=s)
+
+    def _historically(self, lo: int, hi: int, arg: Node) -> Node:
+        """``H[lo, hi] arg`` (mission steps): the state part on the continuous path.
+
+        The continuous window ``[t − hi·Δ, t − lo·Δ]`` is the planning segments that start
+        at ``t − k`` for ``k = lo·s + 1 .. hi·s`` (each with both of its end samples); a
+        one-sample window is the sample. The temporal part is read at mission steps.
+        """
+        s = self.substeps
+        if not self.continuous:
+            return self._node("H", args=(arg,), lo=lo * s, hi=hi * s, step=s)
+        state, temporal = self._split(arg)
+        parts: list[Node] = []
+        if state is not None:
+            if lo == hi:
+                parts.append(self._node("H", args=(state,), lo=lo * s, hi=lo * s, step=1))
+            else:
+                held = self.held(state)
+                parts.append(self._node("H", args=(held,), lo=lo * s + 1, hi=hi * s, step=1))
+        if temporal is not None:
+            parts.append(self._node("H", args=(temporal,), lo=lo * s, hi=hi * s, step=s))
+        return self.conj(parts)
 
     # ------------------------------------------------------------------ continuous path
     def _over(self, lo: int, hi: int, arg: Node) -> Node:
@@ -345,6 +433,16 @@ class NNFBuilder:
             right = self.convert(f.right, neg)
             # ¬(l U r) = for all t' in W: ¬r(t') or ¬l somewhere in [t, t']
             return self.temporal("R" if neg else "U", lo, hi, left, right)
+        if isinstance(f, (Once, Historically)):
+            lo, phi = past_steps(f.interval, self.time_unit, self.time_step_s, self.horizon_steps)
+            kind: PastKind = "O" if isinstance(f, Once) != neg else "H"  # ¬O = H¬, ¬H = O¬
+            return self.past(kind, lo, phi, self.convert(f.arg, neg))
+        if isinstance(f, Since):
+            lo, phi = past_steps(f.interval, self.time_unit, self.time_step_s, self.horizon_steps)
+            left = self.convert(f.left, neg)
+            right = self.convert(f.right, neg)
+            # ¬(l S r) = for all t' in W: ¬r(t') or ¬l somewhere in (t', t]
+            return self.past("T" if neg else "S", lo, phi, left, right)
         raise TypeError(f"not an STL formula node: {f!r}")
 
     def _predicate(self, p: Predicate, neg: bool) -> Node:
@@ -402,8 +500,9 @@ def robustness_bound(
     """An upper bound on the robustness of ``node`` for any state in the box ``[lo, hi]``.
 
     ``lin``: ``b − min_box(a·x)`` (``+inf`` for rows without margin); ``and``/``G``: min
-    of the children; ``or``/``F``: max; ``U``: ``min(left, right)``; ``R``:
-    ``max(left, right)``; in an ``and``, two rows with opposite normals (``a·x <= b1``,
+    of the children; ``or``/``F``/``O``: max; ``U``: ``min(left, right)``; ``R``:
+    ``max(left, right)``; ``S``: ``right``; ``H``/``T``: ``+inf`` (vacuous before their
+    window reaches step 0); in an ``and``, two rows with opposite normals (``a·x <= b1``,
     ``−a·x <= b2``: a slab, e.g. a box's sides) give ``r <= (b1 + b2) / 2``. A plan's robustness variable can never exceed the bound of the
     conjunction it must satisfy, so this caps ``r`` (and tightens every big-M).
     """
@@ -424,7 +523,12 @@ def robustness_bound(
         out = float("-inf")
     else:
         vals = [robustness_bound(a, lo, hi, memo) for a in node.args]
-        out = min(vals) if k in ("and", "G", "U") else max(vals)  # or, F, R: max
+        if k in ("H", "T"):  # past: may be vacuous (window before step 0), then true
+            out = float("inf")
+        elif k == "S":  # right at some t'; left is not needed when t' = t
+            out = vals[1]
+        else:
+            out = min(vals) if k in ("and", "G", "U") else max(vals)  # or, F, R, O: max
         if k == "and":
             out = min(out, _opposite_pairs(node))
     memo[node.uid] = out

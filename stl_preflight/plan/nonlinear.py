@@ -101,12 +101,9 @@ def _refuse(p: Predicate, why: str) -> SolverError:
 
 
 def _text(p: Predicate) -> str:
-    try:
-        from stl_preflight.stl.printer import to_text
+    from stl_preflight.stl.printer import to_text
 
-        return to_text(p)
-    except ImportError:  # pragma: no cover - printer is written by another room
-        return repr(p)
+    return to_text(p)
 
 
 def approximate(

@@ -96,4 +96,4 @@ def workspace_rows(mb: ModelBuilder, dyn: LinearModel, x: IntArray, first: int =
     mb.add_rows(
         k, row, col, val, np.tile(dyn.state_lo[pos], n_seg), np.tile(dyn.state_hi[pos], n_seg)
     )
-    return k
+    return int(k)

@@ -1,6 +1,6 @@
 """Plan a conjunction of formula pieces on a mission and verify the plan with the monitor.
 
-This is the room's core entry point (``tools.planning.plan_mission`` and
+This is the package's core entry point (``tools.planning.plan_mission`` and
 :mod:`.joint` call it): build the MILP (:mod:`.problem`), solve it in two phases
 (:mod:`.solve`), read the trajectory, and re-check it with the continuous-path monitor
 (:mod:`stl_preflight.mission.pathcheck`) on a formula the caller names — the *original*
@@ -12,20 +12,24 @@ samples. A plan is ``verified`` when both robustness values are >= 0 (up to
 
 from __future__ import annotations
 
+import hashlib
+import json
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from stl_preflight.contracts.plan_record import PlanRecord
 from stl_preflight.mission.model import Mission
 from stl_preflight.mission.pathcheck import ACCEPT_TOL, check_path
 from stl_preflight.plan.budget import BuildClock
 from stl_preflight.plan.problem import PlanProblem, build_problem
-from stl_preflight.plan.solve import ProgressFn, SolveReport, solve_model
-from stl_preflight.stl.ast import Formula, TimeUnit
+from stl_preflight.plan.solve import SolveReport, solve_model
+from stl_preflight.progress import ProgressFn
+from stl_preflight.stl.ast import Formula, Spec, TimeUnit
 from stl_preflight.stl.continuous import Trajectory
 
 Array = NDArray[np.float64]
@@ -42,6 +46,8 @@ class Attempt:
     robustness: float | None
     map_robustness: float | None
     verified: bool
+    #: which of ``plan_pieces``' ``start_from`` plans it started from (None: it searched)
+    started_from: int | None = None
 
     @property
     def status(self) -> str:
@@ -98,21 +104,29 @@ def plan_pieces(
     check: Formula,
     time_unit: TimeUnit = "step",
     objective: str = "min_effort",
-    margin: float = 0.05,
+    margin: float,
     steps: int | None = None,
     substeps: int = 1,
     solver: str = "auto",
-    time_limit_s: float = 30.0,
-    mip_gap: float = 1e-4,
-    threads: int = 0,
+    time_limit_s: float,
+    mip_gap: float,
+    threads: int,
     progress: ProgressFn | None = None,
     two_phase: bool = True,
     max_variables: int | None = None,
+    improve_s: float | None = None,
+    start_from: Sequence[Sequence[Mapping[str, Any]]] = (),
 ) -> Attempt:
     """Plan "every piece holds" and verify the plan on ``check`` (see the module docstring).
 
     Building the model counts against ``time_limit_s`` (:class:`.budget.BuildTimeout`
     past it); ``max_variables`` refuses an oversized model before it is built.
+    ``margin``, ``time_limit_s``, ``mip_gap`` and ``threads`` have no defaults: the tools
+    pass :class:`stl_preflight.config.Settings`' (the one place they live). ``improve_s``:
+    seconds of improvement after the first plan (:func:`.solve.solve_model`; ``None``:
+    until the optimum is proven). ``start_from``: the waypoints of stored plans of the same
+    spec and mission, newest first; the first that completes to a feasible point of this
+    model (:func:`.warmstart.complete`) replaces phase 1.
     """
     t0 = time.perf_counter()
     if steps is None:
@@ -128,6 +142,9 @@ def plan_pieces(
         max_variables=max_variables,
         clock=BuildClock.within(time_limit_s),
     )
+    used, start = _stored_start(
+        problem, start_from, time_limit_s - (time.perf_counter() - t0), threads
+    )
     build_s = time.perf_counter() - t0
     report = solve_model(
         problem.model,
@@ -138,6 +155,8 @@ def plan_pieces(
         progress=progress,
         two_phase=two_phase,
         maximize_col=problem.r_col if objective == "max_robustness" else None,
+        improve_s=improve_s,
+        start=start,
     )
     x = report.outcome.x
     rho: float | None = None
@@ -146,7 +165,47 @@ def plan_pieces(
     if x is not None:
         rho, map_rho = verify(problem, x, check, mission, time_unit)
         ok = rho >= -ACCEPT_TOL and (map_rho is None or map_rho >= -ACCEPT_TOL)
-    return Attempt(problem, report, build_s, x, rho, map_rho, ok)
+    return Attempt(problem, report, build_s, x, rho, map_rho, ok, used)
+
+
+def _stored_start(
+    problem: PlanProblem,
+    start_from: Sequence[Sequence[Mapping[str, Any]]],
+    limit_s: float,
+    threads: int,
+) -> tuple[int | None, Array | None]:
+    """``(index, point)`` of the first plan in ``start_from`` that completes on ``problem``
+    (:mod:`.warmstart`), or ``(None, None)``."""
+    from stl_preflight.plan.warmstart import complete, stored_trajectory
+
+    for i, wps in enumerate(start_from):
+        traj = stored_trajectory(problem, wps)
+        if traj is None or limit_s <= 0.1:
+            continue
+        x = complete(problem, *traj, time_limit_s=min(limit_s, 1.0) / 2, threads=threads)
+        if x is not None:
+            return i, x
+    return None, None
+
+
+def plan_key(spec: Spec, mission: Mission, *, margin: float, substeps: int) -> str:
+    """What makes two plans interchangeable as MIP starts: spec, mission, margin, grid.
+
+    A SHA-256 of the canonical text of the spec (printed from its AST: spellings and key
+    order do not matter), the mission as planned (its map, vehicle, clock and start with
+    every state variable; not its description or examples), the robustness margin and the
+    planning substeps. Stored in every plan record (``key``) so that ``plan_mission`` finds
+    ``check_feasibility``'s witness (:mod:`.warmstart`); a wrong match costs one failed
+    completion, never a wrong plan (the start is completed and verified on the new model).
+    """
+    from stl_preflight.stl.printer import to_spec_dict
+
+    text = to_spec_dict(spec.formula, spec.predicate_dict(), time_unit=spec.time_unit)
+    world = mission.model_dump(mode="json", exclude={"description", "examples"})
+    world["start"] = mission.start.as_dict(mission.state_vars)
+    body = {"spec": text, "mission": world, "margin": margin, "substeps": substeps}
+    blob = json.dumps(body, sort_keys=True, separators=(",", ":"), default=str)
+    return hashlib.sha256(blob.encode()).hexdigest()
 
 
 def relaxed_status(
@@ -157,7 +216,7 @@ def relaxed_status(
     margin: float,
     steps: int,
     time_limit_s: float,
-    threads: int = 0,
+    threads: int,
     max_variables: int | None = None,
 ) -> str:
     """Solve the relaxed model of "every piece holds" (:func:`.problem.build_problem`).
@@ -181,7 +240,9 @@ def relaxed_status(
     )
     model = problem.model.with_cost(np.zeros(problem.model.num_cols))
     left = max(time_limit_s - (time.perf_counter() - t0), 0.05)
-    return solve_model(model, solver="highs", time_limit_s=left, threads=threads).outcome.status
+    return solve_model(
+        model, solver="highs", time_limit_s=left, mip_gap=1.0, threads=threads
+    ).outcome.status  # a feasibility model: any point is optimal (the gap plays no part)
 
 
 def waypoints(problem: PlanProblem, x: Array) -> list[dict[str, float]]:
@@ -242,24 +303,28 @@ def plan_record(
     level: int,
     objective: str,
     steps: int,
-) -> dict[str, Any]:
-    """The ``plan`` record stored for a verified attempt (fields documented in store.py)."""
+    key: str,
+) -> PlanRecord:
+    """The ``plan`` record stored for a verified attempt (its fields:
+    :class:`stl_preflight.contracts.PlanRecord`; ``key``: :func:`plan_key`, under which a
+    later plan of the same spec finds it). Store it as ``record.model_dump()``."""
     prob = attempt.problem
     if attempt.x is None:
         raise ValueError("plan_record needs an attempt with a plan")
-    return {
-        "spec": raw_spec,
-        "mission": mission.model_dump(mode="json"),
-        "level": level,
-        "objective": objective,
-        "verified": bool(attempt.verified),
-        "robustness": attempt.robustness,
-        "map_robustness": attempt.map_robustness,
-        "min_margin": prob.margin,
-        "time_step_s": prob.dynamics.dt_s,
-        "mission_time_step_s": mission.time_step_s,
-        "substeps": prob.substeps,
-        "horizon_steps": steps,
-        "waypoints": waypoints(prob, attempt.x),
-        "solver": solver_stats(attempt),
-    }
+    return PlanRecord(
+        spec=raw_spec,
+        key=key,
+        mission=mission.model_dump(mode="json"),
+        level=level,
+        objective=objective,
+        verified=bool(attempt.verified),
+        robustness=attempt.robustness,
+        map_robustness=attempt.map_robustness,
+        min_margin=prob.margin,
+        time_step_s=prob.dynamics.dt_s,
+        mission_time_step_s=mission.time_step_s,
+        substeps=prob.substeps,
+        horizon_steps=steps,
+        waypoints=waypoints(prob, attempt.x),
+        solver=solver_stats(attempt),
+    )

@@ -110,9 +110,6 @@ class PlanProblem:
             return None
         return float(np.sum(1.0 - np.round(x[self.completion_cols]))) / self.substeps
 
-    def robustness_var(self, x: Array) -> float:
-        return float(x[self.r_col])
-
 
 @dataclass
 class _Assembly:

@@ -12,6 +12,8 @@ a point at ``t = 0``), an upper bound ``ρ̄(φ, t)`` on what the MILP's robustn
 * ``R``: ``max(ρ̄(r, t+a), max_{t''∈[t, t+a]} ρ̄(l, t''))`` — the first window step's
   condition (``+inf`` when it lies beyond ``N``).
 
+* past time (``O``, ``H``, ``S``, ``T``): the same, looking back (:func:`_past_bounds`).
+
 Each bound follows the encoder (:mod:`.encode`) clause by clause, so ``r <= ρ̄(root, 0)``
 for every feasible point of the MILP: an implied bound, never a cut. At ``t = 0`` the
 start state is fixed, so e.g. a start 0.4 from an obstacle that must always be avoided
@@ -35,6 +37,50 @@ def _shift(v: Array, off: int, fill: float) -> Array:
     if off < v.size:
         out[: v.size - off] = v[off:]
     return out
+
+
+def _back(v: Array, off: int, fill: float) -> Array:
+    """``out[t] = v[t − off]`` (``fill`` before step ``off``: the offset reaches before 0)."""
+    out = np.full(v.shape, fill)
+    if off < v.size:
+        out[off:] = v[: v.size - off]
+    return out
+
+
+def _past_bounds(node: Node, lo: Array, hi: Array, memo: dict[int, Array]) -> Array:
+    """``O``/``H``/``S``/``T`` (:mod:`.nnf`): the future cases with the offsets subtracted.
+
+    ``H``: min over the window (``+inf`` where it is before step 0: vacuous); ``O``: max
+    (``−inf`` there); ``S``: ``max_{t'} ρ̄(r, t')`` (the left side is not needed at
+    ``t' = t``); ``T``: the first window step's condition, ``max(ρ̄(r, t − first),
+    max_{j·step < first} ρ̄(l, t − j·step))`` (``+inf`` where ``t < first``).
+    """
+    steps = lo.shape[0]
+    k = node.kind
+    offs = range(node.lo, node.hi + 1, node.step)
+    if k in ("O", "H"):
+        child = robustness_bounds(node.args[0], lo, hi, memo)
+        if k == "H":
+            out = np.full(steps, INF)
+            for o in offs:
+                out = np.minimum(out, _back(child, o, INF))
+            return out
+        out = np.full(steps, -INF)
+        for o in offs:
+            out = np.maximum(out, _back(child, o, -INF))
+        return out
+    left = robustness_bounds(node.args[0], lo, hi, memo)
+    right = robustness_bounds(node.args[1], lo, hi, memo)
+    if k == "S":
+        out = np.full(steps, -INF)
+        for o in offs:
+            out = np.maximum(out, _back(right, o, -INF))
+        return out
+    first = node.lo  # a multiple of step (offsets are mission steps × substeps)
+    out = _back(right, first, INF)
+    for j in range(first // node.step):
+        out = np.maximum(out, _back(left, j * node.step, INF))
+    return np.where(np.arange(steps) >= first, out, INF)
 
 
 def robustness_bounds(node: Node, lo: Array, hi: Array, memo: dict[int, Array]) -> Array:
@@ -90,6 +136,8 @@ def robustness_bounds(node: Node, lo: Array, hi: Array, memo: dict[int, Array]) 
             out = _shift(right, first, INF)
             for j in range(first // node.step + 1):
                 out = np.maximum(out, _shift(left, j * node.step, INF))
+    elif k in ("O", "H", "S", "T"):
+        out = _past_bounds(node, lo, hi, memo)
     else:
         raise ValueError(f"unknown NNF node kind {k!r}")
     memo[node.uid] = out

@@ -18,8 +18,7 @@ import numpy as np
 
 from stl_preflight.errors import SolverError
 from stl_preflight.plan.model import MilpModel
-from stl_preflight.plan.solution import SolveOutcome
-from stl_preflight.plan.solve_highs import IncumbentFn
+from stl_preflight.plan.solution import IncumbentFn, SolveOutcome, SolveStatus
 
 _SIZE_LIMIT_ERRNO = 10010
 
@@ -94,13 +93,13 @@ def solve_gurobi(
     model: MilpModel,
     *,
     time_limit_s: float,
-    mip_gap: float = 1e-4,
-    threads: int = 0,
+    mip_gap: float,
+    threads: int,
     start: np.ndarray | None = None,
     on_incumbent: IncumbentFn | None = None,
     first_solution: bool = False,
 ) -> SolveOutcome:
-    """Solve ``model`` with Gurobi (same contract as :func:`.solve_highs.solve_highs`)."""
+    """Solve ``model`` with Gurobi (a :class:`.solution.Solver`, as :func:`.solve_highs.solve_highs`)."""
     gp = _gurobipy()
     t0 = time.perf_counter()
     try:
@@ -136,14 +135,15 @@ def solve_gurobi(
     grb = gp.GRB
     st = m.Status
     has_x = m.SolCount > 0
-    kind = {
+    statuses: dict[int, SolveStatus] = {
         grb.OPTIMAL: "optimal",
         grb.INFEASIBLE: "infeasible",
         grb.INF_OR_UNBD: "infeasible",
         grb.TIME_LIMIT: "feasible" if has_x else "timeout",
         grb.SOLUTION_LIMIT: "feasible",
         grb.INTERRUPTED: "feasible" if has_x else "timeout",
-    }.get(st, "feasible" if has_x else "error")
+    }
+    kind = statuses.get(st, "feasible" if has_x else "error")
     xv = np.asarray(x.X, dtype=float) if has_x else None
     is_mip = bool(model.num_binaries)
     out = SolveOutcome(

@@ -15,16 +15,14 @@ import queue
 import sys
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
 from stl_preflight.errors import SolverError
 from stl_preflight.plan.model import MilpModel
-from stl_preflight.plan.solution import SolveOutcome
-
-IncumbentFn = Callable[[float, float, str], None]  # (objective, elapsed_s, message)
+from stl_preflight.plan.solution import IncumbentFn, SolveOutcome, SolveStatus
 
 _BANNER_LOCK = threading.Lock()
 _BANNER_DONE = False
@@ -57,7 +55,7 @@ def _new_highs() -> Any:
         return h
 
 
-_STATUS = {
+_STATUS: dict[str, SolveStatus] = {
     "kOptimal": "optimal",
     "kInfeasible": "infeasible",
     "kUnboundedOrInfeasible": "infeasible",
@@ -150,7 +148,7 @@ def _outcome(h: Any, model: MilpModel, t0: float) -> SolveOutcome:
     ms = h.getModelStatus()
     info = h.getInfo()
     name = ms.name if hasattr(ms, "name") else str(ms).split(".")[-1]
-    kind = _STATUS.get(name, "error")
+    kind: SolveStatus = _STATUS.get(name, "error")
     x = None
     if info.primal_solution_status == 2:  # kSolutionStatusFeasible
         x = np.asarray(h.getSolution().col_value, dtype=float)
@@ -180,13 +178,14 @@ def solve_highs(
     model: MilpModel,
     *,
     time_limit_s: float,
-    mip_gap: float = 1e-4,
-    threads: int = 0,
+    mip_gap: float,
+    threads: int,
     start: np.ndarray | None = None,
     on_incumbent: IncumbentFn | None = None,
     first_solution: bool = False,
 ) -> SolveOutcome:
-    """Solve ``model`` with HiGHS; ``first_solution`` stops at the first feasible point."""
+    """Solve ``model`` with HiGHS (a :class:`.solution.Solver`); ``first_solution`` stops at
+    the first feasible point."""
     t0 = time.perf_counter()
     h = _prepared(
         model,
@@ -205,7 +204,7 @@ def race_highs(
     models: Sequence[MilpModel],
     *,
     time_limit_s: float,
-    mip_gap: float = 1e-4,
+    mip_gap: float,
     on_incumbent: IncumbentFn | None = None,
     first_solution: bool = True,
 ) -> SolveOutcome:

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from typing import Any
 
 from pydantic import BaseModel
@@ -383,9 +383,9 @@ def explain_infeasibility_prompt(
 
 
 def _spec_dict(spec: Mapping[str, Any] | str) -> dict[str, Any]:
-    from stl_preflight.tools.common import spec_mapping
+    from stl_preflight.stl.parser import spec_object
 
-    data = spec_mapping(spec)
+    data = spec_object(spec)
     if not any(k.lower() == "stl_formula" for k in data):
         raise ReportError(
             "the spec has no stl_formula",
@@ -412,8 +412,3 @@ def repair_spec_prompt(
         time_unit=unit,
         **fields,
     )
-
-
-def ids_in(text: str, ids: Sequence[str]) -> list[str]:
-    """The IDs of ``ids`` that ``text`` names (as whole words), in order."""
-    return [i for i in ids if re.search(rf"\b{re.escape(i)}\b", text)]

@@ -19,6 +19,12 @@ confirmed on the 4-D grid when the budget allows. We chose "necessary only" by d
 because the 4-D grid costs seconds to minutes per piece while the joint planner check
 (a MILP witness, which is exact for the whole spec) follows anyway.
 
+**Wind** (``Vehicle.disturbance``). The single integrator's grid plays the disturbance
+game (``dynamics.py``); the double integrator's abstraction stays calm — every path that
+beats the wind is a calm path, so its infeasibility is still sound, and its feasibility
+was necessary only anyway — and the 4-D grid plays the game with the acceleration
+disturbance.
+
 Pieces that read velocities go to the 4-D grid directly. 3-D double integrators use
 the 3-D single-integrator abstraction (a 6-D grid is out of reach).
 """
@@ -38,8 +44,7 @@ from stl_preflight.reach.dynamics import (
     cfl_time_step_s,
 )
 from stl_preflight.reach.grids import GridSpec, double_integrator_grid, position_grid
-
-Method = str  # "2d-grid" | "3d-grid" | "2d-abstraction" | "3d-abstraction" | "4d-grid"
+from stl_preflight.reach.report import Method
 
 
 @dataclass(frozen=True)
@@ -82,11 +87,17 @@ def position_model(mission: Mission, settings: Settings) -> Model:
     veh = mission.vehicle
     names = ("x", "y", "z") if veh.is_3d else ("x", "y")
     grid = position_grid(_bounds(mission), names, settings.reach_spacing_m)
-    dyn = SingleIntegrator(len(names), veh.max_speed, veh.speed_limit)
+    # the double integrator's abstraction stays calm: wind only removes trajectories, so
+    # "no calm path" still proves "no path in wind" (the 4-D grid plays the wind game)
+    wind = 0.0 if veh.is_double else veh.disturbance
+    dyn = SingleIntegrator(len(names), veh.max_speed, veh.speed_limit, wind)
     accuracy = settings.reach_accuracy_2d
     est = estimate(grid.points, grid.ndim, _substeps(mission, dyn, grid), accuracy)
-    kind = f"{len(names)}d"
-    method = f"{kind}-abstraction" if veh.is_double else f"{kind}-grid"
+    method: Method
+    if veh.is_double:
+        method = "3d-abstraction" if veh.is_3d else "2d-abstraction"
+    else:
+        method = "3d-grid" if veh.is_3d else "2d-grid"
     check_grid(est, settings.max_grid_points, f"{len(names)}-D position grid", "reach_spacing_m")
     return Model(method, grid, dyn, accuracy, None, not veh.is_double, max(grid.spacings), est)
 
@@ -104,7 +115,7 @@ def double_integrator_model(mission: Mission, settings: Settings) -> Model:
         _bounds(mission), settings.reach_spacing_4d_m, veh.max_speed, settings.reach_velocity_points
     )
     v_bound = max(abs(grid.lo[2]), abs(grid.hi[2]))
-    dyn = DoubleIntegrator2D(veh.accel, veh.max_speed, v_bound, veh.accel_limit)
+    dyn = DoubleIntegrator2D(veh.accel, veh.max_speed, v_bound, veh.accel_limit, veh.disturbance)
     est = estimate(grid.points, grid.ndim, _substeps(mission, dyn, grid), settings.reach_accuracy)
     check_grid(est, settings.max_grid_points, "4-D double-integrator grid", "reach_spacing_4d_m")
     dx = max(grid.spacings[:2])

@@ -2,24 +2,37 @@
 
 Order (cheapest first, each step decides only when it *proves* its answer):
 
+0. a past-time operator (``O``, ``H``, ``S``) anywhere: no tube looks backwards, so the
+   piece is ``marginal`` with method ``past-time`` (reason ``past_time``) and the joint
+   planner check decides the spec (``tools.feasibility``).
 1. state formula (no temporal operator): robustness at the start, exactly.
 2. witness: if the vehicle can stay at the start (single integrator; double integrator
    at rest) outside every obstacle active during the piece's horizon, the constant
    trajectory is flyable; its robustness is that of ``f`` on a constant signal
    (``G p, F p → p``; ``p U q → p ∧ q``; empty windows: G true, F/U false). Positive ⇒
-   feasible, proven by the witness (method ``witness``).
+   feasible, proven by the witness (method ``witness``). In wind (``Vehicle.disturbance``
+   below the speed or acceleration bound) the controller out-pushes the disturbance and
+   holds the state within any distance of the start, which keeps a positive robustness
+   positive: the witness stands (the caller sets ``Env.can_rest``).
 3. an invariant that the start already violates: ``G[0,b] p`` with ``rho_p(x0) < 0`` is
    infeasible at step 0 (exact, no grid).
 4. an empty target / one outside the workspace for reach pieces (``target_check``).
 5. the exact shortest-path method (``reach.exact``) where the piece is a reach or a
    reach-avoid among convex polygons for a norm-bounded planar single integrator (for
    the double integrator's 2-D abstraction: infeasible sound, feasible necessary only);
-6. the tube on the grid (``tubes.value_at_zero``), looked up at the start by
+6. for a piece on the 4-D model (it reads velocities): its position relaxation
+   (``reach.relax``, weaker) proven infeasible by step 5's methods ⇒ infeasible (sound);
+7. the move witness (``reach.moves``; the calm planar double integrator at rest, on its
+   4-D model): one straight rest-to-rest flight to a point of the piece's target, judged on
+   the continuous path with every obstacle avoided; positive ⇒ feasible, proven by that
+   flight (method ``move-witness``); otherwise nothing is concluded;
+8. the tube on the grid (``tubes.value_at_zero``), looked up at the start by
    ``grid.interpolate``; the verdict by ``verdicts.tolerance``.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -28,11 +41,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from stl_preflight.errors import BudgetError
-from stl_preflight.reach import exact
-from stl_preflight.reach.report import PieceVerdict, Reason
+from stl_preflight.reach import exact, moves, relax
+from stl_preflight.reach.dynamics import SingleIntegrator
+from stl_preflight.reach.report import Method, PieceVerdict, Reason
 from stl_preflight.reach.solver import interpolate
 from stl_preflight.reach.surfaces import BIG, lipschitz_estimate, rho
 from stl_preflight.reach.tubes import (
+    PAST_TIME_REASON,
     ReachContext,
     Unsupported,
     clipped_window,
@@ -52,11 +67,18 @@ from stl_preflight.stl.ast import (
     Predicate,
     Ref,
     Until,
+    has_past,
     is_temporal_free,
     state_vars,
     walk,
 )
 from stl_preflight.stl.printer import to_text
+
+MOVE_METHOD: Method = "move-witness"
+"""The method of a piece proven by one straight rest-to-rest flight (``reach.moves``)."""
+
+PAST_TIME_METHOD: Method = "past-time"
+"""The method of a piece with past-time operators: not decided by reachability."""
 
 
 @dataclass
@@ -64,7 +86,7 @@ class Outcome:
     verdict: PieceVerdict
     value: float | None
     tol: Tolerance | None
-    method: str
+    method: Method
     necessary_only: bool = False
     reasons: list[Reason] = field(default_factory=list)
     values: np.ndarray | None = None  # the tube at t = 0 on ctx's grid
@@ -189,6 +211,11 @@ def check(f: Formula, env: Env, *, model: str | None = None) -> Outcome:
 
 def _check(f: Formula, env: Env, model: str | None) -> Outcome:
     x0 = env.start
+    if has_past(f):  # no backward-looking tube: undecided here, the joint check decides
+        return Outcome(
+            "marginal", None, None, PAST_TIME_METHOD,
+            reasons=[Reason(kind="past_time", message=PAST_TIME_REASON)],
+        )  # fmt: skip
     try:
         g = nnf(f)
     except Unsupported as exc:
@@ -240,11 +267,36 @@ def _check(f: Formula, env: Env, model: str | None) -> Outcome:
 
 
 def decide(g: Formula, env: Env, ctx: ReachContext) -> Outcome:
-    """The exact shortest-path verdict where it applies and decides, else the grid's."""
+    """The exact shortest-path verdict where it applies and decides, else a move witness
+    (the 4-D model: ``reach.moves``), else the grid's."""
     out = exact_check(g, env, ctx)
+    if out is None and ctx.speed_limit is not None:  # the 4-D model: a velocity piece
+        out = relaxed_check(g, env, ctx)
+    if out is None and env.can_rest:
+        flight = moves.witness(g, ctx, env.start)
+        if flight is not None:
+            out = Outcome("feasible", -flight.robustness, EXACT, MOVE_METHOD, ctx=ctx)
     if out is None and env.use_exact and exact.shape(g) is None:
         out = chain_check(g, env, ctx)
     return out if out is not None else grid_check(g, env, ctx)
+
+
+def relaxed_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome | None:
+    """Infeasible when the position relaxation of ``g`` (``reach.relax``: every velocity
+    part made true, a weaker piece) is proven infeasible by the exact methods on the
+    abstraction; None otherwise (a feasible relaxation says nothing about ``g``)."""
+    weaker = relax.relax(g)
+    if not env.use_exact or relax.reads_velocity(weaker) or is_temporal_free(weaker):
+        return None
+    try:
+        pos = env.context_for("position").without(sorted(ctx.removed))  # the same map
+    except BudgetError:
+        return None
+    calm = dataclasses.replace(env, confirm_4d=False)
+    out = exact_check(weaker, calm, pos)
+    if out is None and exact.shape(weaker) is None:
+        out = chain_check(weaker, calm, pos)
+    return out if out is not None and out.verdict == "infeasible" else None
 
 
 def chain_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome | None:
@@ -260,10 +312,15 @@ def chain_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome | None:
         message=f"{name} must be reached by step {k} at the latest, and no path reaches it by then",
     )
     value = ev.value if math.isfinite(ev.value) else None
-    method = f"{exact.METHOD}-abstraction" if ctx.method.endswith("abstraction") else exact.METHOD
+    method = _exact_method(ctx.method.endswith("abstraction"))
     return Outcome(
         "infeasible", value, Tolerance(hi=ev.slack, lo=0.0), method, reasons=[reason], ctx=ctx
     )
+
+
+def _exact_method(abstraction: bool) -> Method:
+    """The exact method's name, on the vehicle or on its abstraction."""
+    return "shortest-path-abstraction" if abstraction else "shortest-path"
 
 
 def exact_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome | None:
@@ -272,7 +329,7 @@ def exact_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome | None:
     if ev is None or ev.verdict == "marginal":
         return None
     abstraction = ctx.method.endswith("abstraction")
-    method = f"{exact.METHOD}-abstraction" if abstraction else exact.METHOD
+    method = _exact_method(abstraction)
     necessary = ev.verdict == "feasible" and abstraction
     value = ev.value if math.isfinite(ev.value) else None  # no path at all: no number
     tol = Tolerance(hi=ev.slack, lo=0.0)
@@ -293,7 +350,7 @@ def grid_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome:
     hit = bool(recs) and all(r.cache_hit for r in recs)
     point = env.start_point(ctx)
     v0 = interpolate(ctx.grid, values, point)
-    tol = _tolerance(g, ctx)
+    tol = piece_tolerance(g, ctx)
     verdict = tol.verdict(v0)
     method = ctx.method
     necessary = False
@@ -314,7 +371,7 @@ def grid_check(g: Formula, env: Env, ctx: ReachContext) -> Outcome:
     return out
 
 
-def _tolerance(g: Formula, ctx: ReachContext) -> Tolerance:
+def piece_tolerance(g: Formula, ctx: ReachContext) -> Tolerance:
     """``verdicts.tolerance`` for ``g`` on ``ctx``: the surfaces' Lipschitz constant, the
     effective spacing and the distance the vehicle can travel within ``g``'s horizon."""
     lip = 1.0
@@ -328,7 +385,13 @@ def _tolerance(g: Formula, ctx: ReachContext) -> Tolerance:
     if ctx.speed_limit is not None:
         dv = max(ctx.grid.spacings[2:])
         accel = ctx.dynamics.max_accel if hasattr(ctx.dynamics, "max_accel") else 1.0
+        # in wind the net authority is a - D (and the scheme's dissipation grows with a + D):
+        # the velocity cells cost more position, so the band widens (never narrows; at most
+        # tenfold, where the wind takes 90 % of the authority or more)
+        accel = max(accel - ctx.dynamics.disturbance, 0.1 * accel)
         spacing = max(spacing, dv * ctx.speed_limit / accel)
     steps = min(horizon_steps(g, ctx), ctx.mission.horizon_steps)
-    travel = ctx.dynamics.max_speed * steps * ctx.dt
+    dyn = ctx.dynamics
+    wind = dyn.disturbance if isinstance(dyn, SingleIntegrator) else 0.0  # adds to the speed
+    travel = (dyn.max_speed + wind) * steps * ctx.dt
     return tolerance(spacing, travel, lip, ctx.grid.ndim)

@@ -1,9 +1,19 @@
 """Vehicle dynamics for Hamilton-Jacobi reachability (hj_reachability).
 
-Every model is a ``hj.ControlAndDisturbanceAffineDynamics`` with no disturbance. The
-control *minimises* the value: our value functions are negative where the piece can be
-satisfied (``h = -rho``), so the vehicle steers towards negative values (reach) and away
-from positive ones (avoid).
+Every model is a ``hj.ControlAndDisturbanceAffineDynamics``. The control *minimises* the
+value: our value functions are negative where the piece can be satisfied (``h = -rho``),
+so the vehicle steers towards negative values (reach) and away from positive ones
+(avoid).
+
+**Disturbance** (``Vehicle.disturbance``, ``D``): an input added to the control,
+``ẋ = u + d`` (single integrator, m/s) or ``v̇ = u + d`` (double integrator, m/s²), with
+``d`` in the horizontal disc ``|(d_x, d_y)| <= D`` (and ``|d_z| <= D``), which *maximises*
+the value: the Hamiltonian is ``min_u max_d ∇V·f(x, u, d)`` (hj_reachability's game, the
+disturbance choosing after the control), so ``V(0, x0) < 0`` means that *a controller
+wins against every admissible disturbance*, and ``> 0`` that no controller does. For the
+norm-bounded single integrator the game is a single integrator of speed ``v - D``
+(``H = -(v - D)|∇V|``): ``ground_speed``, the exact method's effective speed. ``D = 0`` is
+the calm model, with the zero disturbance set of before (same numbers, same cache keys).
 
 **Bound shapes** (``Vehicle.speed_limit`` / ``accel_limit``). ``per_axis``: the control
 set is the box ``[-u, u]^n`` and the Hamiltonian ``min_u ∇V·u = -u·Σ_i |∂_i V|``.
@@ -31,6 +41,18 @@ BoundShape = str  # "norm" | "per_axis" (mission.model.Vehicle.speed_limit)
 
 def _zero_disturbance() -> hj.sets.Box:
     return hj.sets.Box(jnp.zeros(1), jnp.zeros(1))
+
+
+def disturbance_set(n: int, bound: float) -> hj.sets.BoundedSet:
+    """The disturbance ball of radius ``bound`` in ``n`` dimensions (the zero set if 0)."""
+    return HorizontalBall(jnp.float32(bound), n) if bound > 0 else _zero_disturbance()
+
+
+def disturbance_jacobian(rows: int, first: int, n: int, bound: float) -> Any:
+    """``G_d``: the disturbance enters rows ``first..first+n-1`` (a zero column when calm)."""
+    if bound <= 0:
+        return jnp.zeros((rows, 1))
+    return jnp.zeros((rows, n)).at[first : first + n, :].set(jnp.eye(n))
 
 
 @struct.dataclass
@@ -76,13 +98,24 @@ class SingleIntegrator(hj.ControlAndDisturbanceAffineDynamics):
     ``stl_preflight.reach.abstraction``).
     """
 
-    def __init__(self, ndim: int, max_speed: float, limit: BoundShape = "norm") -> None:
+    def __init__(
+        self, ndim: int, max_speed: float, limit: BoundShape = "norm", disturbance: float = 0.0
+    ) -> None:
         self.n = int(ndim)
         self.max_speed = float(max_speed)
         self.limit = limit
+        self.disturbance = float(disturbance)
         super().__init__(
-            "min", "max", control_set(self.n, self.max_speed, limit), _zero_disturbance()
+            "min",
+            "max",
+            control_set(self.n, self.max_speed, limit),
+            disturbance_set(self.n, self.disturbance),
         )
+
+    @property
+    def ground_speed(self) -> float:
+        """The speed a controller can make good against every disturbance: ``v - D`` (norm)."""
+        return self.max_speed - self.disturbance
 
     def open_loop_dynamics(self, state: Any, time: Any) -> Any:
         return jnp.zeros(self.n)
@@ -91,14 +124,14 @@ class SingleIntegrator(hj.ControlAndDisturbanceAffineDynamics):
         return jnp.eye(self.n)
 
     def disturbance_jacobian(self, state: Any, time: Any) -> Any:
-        return jnp.zeros((self.n, 1))
+        return disturbance_jacobian(self.n, 0, self.n, self.disturbance)
 
     def max_rates(self, spacings: tuple[float, ...]) -> tuple[float, ...]:
         """``max |dx_i/dt|`` per axis (for the CFL time step)."""
-        return (self.max_speed,) * self.n
+        return (self.max_speed + self.disturbance,) * self.n
 
     def _key(self) -> tuple[Any, ...]:
-        return ("si", self.n, self.max_speed, self.limit)
+        return ("si", self.n, self.max_speed, self.limit, self.disturbance)
 
     def __hash__(self) -> int:
         return hash(self._key())
@@ -107,7 +140,10 @@ class SingleIntegrator(hj.ControlAndDisturbanceAffineDynamics):
         return isinstance(other, SingleIntegrator) and self._key() == other._key()
 
     def __repr__(self) -> str:
-        return f"SingleIntegrator(ndim={self.n}, max_speed={self.max_speed}, limit={self.limit})"
+        wind = f", disturbance={self.disturbance}" if self.disturbance else ""
+        return (
+            f"SingleIntegrator(ndim={self.n}, max_speed={self.max_speed}, limit={self.limit}{wind})"
+        )
 
 
 class DoubleIntegrator2D(hj.ControlAndDisturbanceAffineDynamics):
@@ -122,13 +158,24 @@ class DoubleIntegrator2D(hj.ControlAndDisturbanceAffineDynamics):
     """
 
     def __init__(
-        self, max_accel: float, max_speed: float, v_bound: float, limit: BoundShape = "norm"
+        self,
+        max_accel: float,
+        max_speed: float,
+        v_bound: float,
+        limit: BoundShape = "norm",
+        disturbance: float = 0.0,
     ) -> None:
         self.max_accel = float(max_accel)
         self.max_speed = float(max_speed)
         self.v_bound = float(v_bound)
         self.limit = limit
-        super().__init__("min", "max", control_set(2, self.max_accel, limit), _zero_disturbance())
+        self.disturbance = float(disturbance)
+        super().__init__(
+            "min",
+            "max",
+            control_set(2, self.max_accel, limit),
+            disturbance_set(2, self.disturbance),
+        )
 
     def open_loop_dynamics(self, state: Any, time: Any) -> Any:
         return jnp.array([state[2], state[3], 0.0, 0.0])
@@ -137,13 +184,14 @@ class DoubleIntegrator2D(hj.ControlAndDisturbanceAffineDynamics):
         return jnp.array([[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [0.0, 1.0]])
 
     def disturbance_jacobian(self, state: Any, time: Any) -> Any:
-        return jnp.zeros((4, 1))
+        return disturbance_jacobian(4, 2, 2, self.disturbance)
 
     def max_rates(self, spacings: tuple[float, ...]) -> tuple[float, ...]:
-        return (self.v_bound, self.v_bound, self.max_accel, self.max_accel)
+        a = self.max_accel + self.disturbance
+        return (self.v_bound, self.v_bound, a, a)
 
     def _key(self) -> tuple[Any, ...]:
-        return ("di2", self.max_accel, self.max_speed, self.v_bound, self.limit)
+        return ("di2", self.max_accel, self.max_speed, self.v_bound, self.limit, self.disturbance)
 
     def __hash__(self) -> int:
         return hash(self._key())
@@ -154,7 +202,8 @@ class DoubleIntegrator2D(hj.ControlAndDisturbanceAffineDynamics):
     def __repr__(self) -> str:
         return (
             f"DoubleIntegrator2D(max_accel={self.max_accel}, max_speed={self.max_speed}, "
-            f"limit={self.limit})"
+            f"limit={self.limit}"
+            + (f", disturbance={self.disturbance})" if self.disturbance else ")")
         )
 
 

@@ -17,6 +17,14 @@ when feasible): positive means that much too far. The earliest deadline is exact
 the smallest step ``k`` with ``L_lo(k) <= v·k·Δt`` (obstacles classified over ``[0, k·Δt]``)
 is a true lower bound (every smaller deadline is proven infeasible), and it is exact
 when ``L_hi(k) <= v·k·Δt`` as well.
+
+**Wind** (``Vehicle.disturbance`` ``D``, a disc of m/s added to the velocity): ``v`` is
+the ground speed ``v - D`` that a controller makes good against every disturbance
+(``SingleIntegrator.ground_speed``). It is exact for the game: the controller can fly
+the shortest path at ``v - D`` by cancelling ``d`` (``u = (v - D)·tangent - d``), and the
+disturbance ``d = -D·u/|u|`` (chosen after the control, as in hj_reachability) keeps every
+ground speed at ``<= v - D``, so no controller covers more than ``(v - D)·T``. With
+``D >= v`` the method does not apply (the grid decides).
 """
 
 from __future__ import annotations
@@ -29,8 +37,6 @@ from stl_preflight.reach.paths import PathBounds, PathProblem, bounds, left_part
 from stl_preflight.reach.polygons import HalfPlane, convex_parts
 from stl_preflight.reach.tubes import Obstacle, ReachContext
 from stl_preflight.stl.ast import And, Eventually, Formula, Interval, Until, is_temporal_free
-
-METHOD = "shortest-path"
 
 
 @dataclass(frozen=True)
@@ -47,8 +53,15 @@ def applicable(ctx: ReachContext) -> bool:
         isinstance(dyn, SingleIntegrator)
         and dyn.n == 2
         and dyn.limit == "norm"
+        and dyn.ground_speed > 0
         and ctx.position_names == ("x", "y")
     )
+
+
+def speed(ctx: ReachContext) -> float:
+    """The speed made good against every disturbance (``max_speed`` in calm air)."""
+    dyn = ctx.dynamics
+    return dyn.ground_speed if isinstance(dyn, SingleIntegrator) else dyn.max_speed
 
 
 def shape(g: Formula) -> tuple[Eventually | Until, Formula, Formula | None] | None:
@@ -120,7 +133,7 @@ def decide(g: Formula, ctx: ReachContext, x0: dict[str, float]) -> ExactVerdict 
     bd = bounds(prob)
     if bd is None:
         return None
-    reach = ctx.dynamics.max_speed * end_s
+    reach = speed(ctx) * end_s
     if bd.lo - bd.slack > reach:
         return ExactVerdict("infeasible", bd.lo - reach, bd.slack, bd)
     if bd.hi <= reach:
@@ -139,7 +152,7 @@ def earliest(
     if sh is None:
         return None
     a, b = ctx.steps(sh[0].interval)
-    v, dt = ctx.dynamics.max_speed, ctx.dt
+    v, dt = speed(ctx), ctx.dt
     memo: dict[tuple[int, ...], PathBounds | None] = {}
     always = all(o.windows is None for o in ctx.obstacles if o.name not in ctx.removed)
     for k in range(max(a, b + 1, 0), limit + 1):

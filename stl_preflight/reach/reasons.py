@@ -19,18 +19,21 @@
   seconds; but the ball's value has a plateau at ``-Δ`` whose edge the first-order
   scheme's diffusion rounds, so the front lags and ``k`` comes out late (about a second
   at Δ = 0.25 m). ``check_feasibility`` therefore only uses ``k`` to seed a bisection with
-  the piece's own tube (``_Run.bracket_deadline``), which reports proven bounds only; where
+  the piece's own tube (``reach.explain.bracket_deadline``), which reports proven bounds only; where
   the exact shortest-path method applies, its deadline is used instead (``exact.earliest``). For ``q U[a,b] p`` the
   forward set is confined to ``S_q`` (``path``). For the box-bounded single integrator the forward problem is
   the backward one with the same dynamics (the control set is symmetric), so the same
   solver runs it with solver time ``τ = -t``. For a double integrator this is computed
-  on the 2-D abstraction and is a lower bound.
+  on the 2-D abstraction and is a lower bound. With a disturbance (``Vehicle.disturbance``)
+  the forward set of the game is not the backward one, so ``k`` is only an estimate there
+  too; the bisection with the piece's own (game) tube is what proves the bounds.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import NamedTuple
 
 import numpy as np
 
@@ -54,13 +57,20 @@ from stl_preflight.stl.ast import (
 from stl_preflight.stl.printer import to_text
 
 
-def reach_target(f: Formula) -> tuple[Formula, tuple[int, int] | None, Eventually | Until] | None:
-    """``(p, None, node)`` when ``f`` is ``F[a,b] p`` or ``q U[a,b] p`` with a state formula ``p``."""
+class ReachTarget(NamedTuple):
+    """The state formula a reach piece must get to, and the ``F``/``U`` node that asks."""
+
+    target: Formula
+    node: Eventually | Until
+
+
+def reach_target(f: Formula) -> ReachTarget | None:
+    """``(p, node)`` when ``f`` is ``F[a,b] p`` or ``q U[a,b] p`` with a state formula ``p``."""
     top = unref(f)
     if isinstance(top, Eventually) and is_temporal_free(top.arg):
-        return top.arg, None, top
+        return ReachTarget(top.arg, top)
     if isinstance(top, Until) and is_temporal_free(top.right):
-        return top.right, None, top
+        return ReachTarget(top.right, top)
     return None
 
 

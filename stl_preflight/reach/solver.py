@@ -42,11 +42,10 @@ import jax.numpy as jnp
 import numpy as np
 
 from stl_preflight.errors import BudgetError
+from stl_preflight.progress import ProgressFn
 from stl_preflight.reach.dynamics import ReachDynamics, cfl_time_step_s
 from stl_preflight.reach.grids import GridSpec
 from stl_preflight.reach.surfaces import BIG
-
-ProgressFn = Callable[[float, float | None, str], None]
 
 _ACCURACIES = ("low", "medium", "high", "very_high")
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 
@@ -66,7 +67,9 @@ def rho(f: Formula, values: Values) -> np.ndarray | float:
         return BIG if f.value else -BIG
     if isinstance(f, Predicate):
         out = predicate_margin(f, values, _not_a_state(values))
-        return np.clip(np.nan_to_num(out, nan=-BIG, posinf=BIG, neginf=-BIG), -BIG, BIG)
+        return cast(
+            np.ndarray, np.clip(np.nan_to_num(out, nan=-BIG, posinf=BIG, neginf=-BIG), -BIG, BIG)
+        )
     if isinstance(f, Ref):
         return rho(f.body, values)
     if isinstance(f, Not):

@@ -68,19 +68,24 @@ from stl_preflight.mission.model import Mission
 from stl_preflight.reach.cache import ResultCache, array_digest, make_key
 from stl_preflight.reach.dynamics import ReachDynamics
 from stl_preflight.reach.grids import GridSpec
+from stl_preflight.reach.report import Method
 from stl_preflight.reach.solver import Problem, ProgressFn, SolveStats, Stretch, WallClock, solve
 from stl_preflight.reach.surfaces import BIG, AvoidRegion, avoid_surface, outside_slabs, surface
 from stl_preflight.stl.ast import (
+    PAST,
     Always,
     And,
     BoolConst,
     Eventually,
     Formula,
+    Historically,
     Interval,
     Not,
+    Once,
     Or,
     Predicate,
     Ref,
+    Since,
     TimeUnit,
     Until,
     is_temporal_free,
@@ -91,6 +96,12 @@ VERSION = "tubes-2"  # tubes-2: windows cut at the horizon; norm speed sets
 
 class Unsupported(Exception):
     """A formula shape this module has no tube for (the caller reports it as marginal)."""
+
+
+PAST_TIME_REASON = (
+    "it uses a past-time operator (O, H or S), for which reachability has no tube: the "
+    "piece is left undecided here and the spec is decided by the joint (planner) check"
+)
 
 
 # --------------------------------------------------------------------------- NNF
@@ -124,6 +135,8 @@ def nnf(f: Formula, negate: bool = False) -> Formula:
         if negate:
             raise Unsupported("a negated until (¬(p U q)) has no reachability tube here")
         return Until(f.interval, nnf(f.left), nnf(f.right))
+    if isinstance(f, PAST):
+        raise Unsupported(PAST_TIME_REASON)
     raise TypeError(f"not a formula: {f!r}")
 
 
@@ -162,7 +175,7 @@ class ReachContext:
     mission: Mission
     grid: GridSpec
     dynamics: ReachDynamics
-    method: str  # "2d-abstraction", "2d-grid", "3d-grid", "4d-grid"
+    method: Method  # a grid method: "2d-abstraction", "2d-grid", "3d-grid", "4d-grid", ...
     obstacles: tuple[Obstacle, ...]
     time_unit: TimeUnit
     accuracy: str
@@ -322,6 +335,10 @@ def horizon_steps(f: Formula, ctx: ReachContext) -> int:
         return max(horizon_steps(a, ctx) for a in f.args)
     if isinstance(f, (Always, Eventually)):
         return max(0, ctx.steps(f.interval)[1]) + horizon_steps(f.arg, ctx)
+    if isinstance(f, (Once, Historically)):  # past time: looks back only
+        return horizon_steps(f.arg, ctx)
+    if isinstance(f, Since):
+        return max(horizon_steps(f.left, ctx), horizon_steps(f.right, ctx))
     return max(0, ctx.steps(f.interval)[1]) + max(
         horizon_steps(f.left, ctx), horizon_steps(f.right, ctx)
     )

@@ -3,31 +3,33 @@
 Every tool is defined once, with the SDK's ``@server.tool`` decorator: its annotated
 parameters are the input schema (booleans strict: ``"yes"`` or ``1`` is refused), its return
 annotation ``Annotated[CallToolResult, Model]`` the output schema. A handler runs the
-synchronous core function from ``stl_preflight.tools`` on a bounded worker pool
-(``server/workers.py``: heavy calls queue, light ones and ``tools/list`` keep answering, a
-cancelled call stops at its next progress report), importing the core inside the job so
-JAX and the MILP stack load on first use, off the event loop. ``PreflightError`` becomes a
-``ToolError`` with the message and the fix; argument errors are rewritten in the same
-what/fix form (``server/arguments.py``); recursion, memory and overflow failures of hostile
-input get a message too. Anything else is a bug and reaches the client only as "Error
-executing tool …".
+synchronous core function from ``stl_preflight.tools`` through ``core.Core`` on a bounded
+worker pool (``server/workers.py``: heavy calls queue, light ones and ``tools/list`` keep
+answering, a cancelled call stops at its next progress report), importing the core inside
+the job so JAX and the MILP stack load on first use, off the event loop. ``PreflightError``
+becomes a ``ToolError`` with the message and the fix (``core.tool_errors``); argument errors
+are rewritten in the same what/fix form (``server/arguments.py``). Anything else is a bug
+and reaches the client only as "Error executing tool …".
 
-``execute_on_drone`` asks the person through the client's dialog whenever the client can
-show one, whatever ``confirm`` says (``server/confirm.py``), and a link that may be a real
-vehicle also needs a one-time approval (``vehicle/approval.py``). ``read_only=True``
-(``serve --read-only``) registers no flight tool at all.
+This module holds the planning tools (decompose, list/describe missions, check, plan) and
+``build_server``; the flight tools are ``flight_tools.py`` (``read_only=True``, ``serve
+--read-only``, registers none of them). A client of the Tasks extension gets
+``plan_mission`` and ``execute_on_drone`` as tasks (``server/tasks.py``).
 """
 
 import threading
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
-from typing import Annotated, Any, Literal, TypeVar
+from typing import Annotated, Any, Literal
 
-from mcp.server.elicitation import ElicitationResult
 from mcp.server.mcpserver import Context, MCPServer
 from mcp.server.mcpserver.exceptions import ToolError, UnexpectedToolError
-from mcp.server.mcpserver.resolve import Elicit, Resolve
-from mcp_types import CallToolResult, InputRequiredResult, ToolAnnotations
+from mcp.shared.exceptions import MCPError
+from mcp_types import (
+    INVALID_PARAMS,
+    CallToolResult,
+    GetPromptResult,
+    InputRequiredResult,
+    ToolAnnotations,
+)
 from pydantic import Field, ValidationError
 
 from stl_preflight import __version__
@@ -35,21 +37,22 @@ from stl_preflight.config import Settings
 from stl_preflight.errors import PreflightError
 from stl_preflight.reach.report import FeasibilityReport
 from stl_preflight.server import confirm as confirmation
-from stl_preflight.server.arguments import argument_error, bounded, excerpt, input_error
+from stl_preflight.server import map_view, tasks
+from stl_preflight.server.arguments import argument_error, excerpt
+from stl_preflight.server.completions import register_completions
+from stl_preflight.server.core import Core, StrictFlag, read_only
+from stl_preflight.server.flight_tools import register_flight_tools
+from stl_preflight.server.icons import icons
 from stl_preflight.server.prompt_handlers import register_prompts
 from stl_preflight.server.resources import register_resources
 from stl_preflight.server.results import report_lead, tool_result, trim_plan, trim_report
-from stl_preflight.server.workers import CallCancelled, WorkerPool, progress_bridge
+from stl_preflight.server.workers import Report
 from stl_preflight.store import Store
 from stl_preflight.tools.common import Level, MissionRef, SpecInput
 from stl_preflight.tools.decompose import DecomposeResult
 from stl_preflight.tools.missions import MissionDescription, MissionList
 from stl_preflight.tools.planning import PlanResult
-from stl_preflight.vehicle import approval as approvals
 from stl_preflight.vehicle.flights import mark_interrupted
-from stl_preflight.vehicle.models import FlightProposal, FlightReport
-
-T = TypeVar("T")
 
 INSTRUCTIONS = """\
 stl-preflight checks a drone mission written in Signal Temporal Logic (STL) before it is
@@ -74,92 +77,6 @@ flights are resources: report://{report_id}, plan://{plan_id}, flight://{flight_
 READ_ONLY_INSTRUCTIONS = INSTRUCTIONS.split("5. execute_on_drone")[0] + (
     "This server is read-only: it checks and plans, and flies nothing (no flight tools).\n"
 )
-
-
-def read_only(title: str) -> ToolAnnotations:
-    """Annotations of a tool that changes nothing the client can see (caches aside)."""
-    return ToolAnnotations(
-        title=title, read_only_hint=True, idempotent_hint=True, open_world_hint=False
-    )
-
-
-StrictFlag = Annotated[bool, Field(strict=True)]
-
-# --------------------------------------------------------------------------- helpers
-
-
-# What hostile input (deep nesting, huge numbers) does to a recursive, numeric core, named
-# for what it is, with a fix: (message, fix, code).
-_RESOURCE_FAILURES: dict[type[Exception], tuple[str, str, str]] = {
-    RecursionError: (
-        "the input is nested too deeply for this server",
-        "write the formula or mission with less nesting (split it into atomic_predicates, "
-        "flatten repeated operators)",
-        "too_deep",
-    ),
-    MemoryError: (
-        "the input needs more memory than this server has",
-        "make the spec or mission smaller (fewer regions, a shorter horizon, fewer repeated "
-        "sub-formulas)",
-        "too_large",
-    ),
-    OverflowError: (
-        "a number in the input is too large to compute with",
-        "use numbers of ordinary size (metres, seconds, steps)",
-        "overflow",
-    ),
-}
-
-
-@contextmanager
-def tool_errors() -> Iterator[None]:
-    """Anticipated failures → ``ToolError`` with the actionable text; nothing else is caught."""
-    try:
-        yield
-    except PreflightError as exc:
-        raise ToolError(bounded(exc)) from exc
-    except ValidationError as exc:
-        raise ToolError(str(input_error(exc))) from exc
-    except (RecursionError, MemoryError, OverflowError) as exc:
-        message, fix, code = next(v for k, v in _RESOURCE_FAILURES.items() if isinstance(exc, k))
-        raise ToolError(str(PreflightError(message, fix=fix, code=code))) from exc
-
-
-class Core:
-    """Runs core functions on the server's bounded worker pools (see ``workers.py``).
-
-    ``heavy``: decompose, check, plan; ``light``: describe, list, status, abort and the
-    flight gates; ``flight``: execute_on_drone waiting for a landing. ``abort_flight``
-    therefore never waits behind a computation or another flight.
-    """
-
-    def __init__(self, settings: Settings) -> None:
-        self.pools = {
-            "heavy": WorkerPool("stl-preflight-heavy", settings.server_workers),
-            "light": WorkerPool("stl-preflight-light", settings.server_light_workers),
-            # a flight waits (mostly asleep) for its landing: not in the way of the others
-            "flight": WorkerPool("stl-preflight-flight", settings.server_light_workers),
-        }
-
-    async def run(
-        self,
-        fn: Callable[..., T],
-        /,
-        *args: Any,
-        pool: Literal["heavy", "light", "flight"] = "heavy",
-        ctx: Context | None = None,
-        **kwargs: Any,
-    ) -> T:
-        """``fn(*args, **kwargs)`` on a pool thread, ``progress=`` forwarded to ``ctx``'s client."""
-        cancelled = threading.Event()
-        if ctx is not None:
-            kwargs["progress"] = progress_bridge(ctx.report_progress, cancelled)
-
-        with tool_errors():
-            try:
-                return await self.pools[pool].run(lambda _: fn(*args, **kwargs), cancelled)
-            except CallCancelled as exc:  # a progress report after the client left
-                raise ToolError("the call was cancelled") from exc
 
 
 class PreflightServer(MCPServer):
@@ -196,12 +113,35 @@ class PreflightServer(MCPServer):
                 ) from cause
             raise
 
+    async def get_prompt(
+        self,
+        name: str,
+        arguments: dict[str, Any] | None = None,
+        context: Context | None = None,
+    ) -> GetPromptResult | InputRequiredResult:
+        """An unknown prompt is the client's mistake (invalid params, with the names), not
+        the SDK's ``ValueError`` that a 2026-07-28 session reports as an internal error."""
+        if self._prompt_manager.get_prompt(name) is None:
+            known = ", ".join(p.name for p in self._prompt_manager.list_prompts())
+            raise MCPError(
+                code=INVALID_PARAMS,
+                message=str(
+                    PreflightError(
+                        f"there is no prompt {excerpt(name)} on this server",
+                        fix=f"get one of: {known}",
+                        code="unknown_prompt",
+                    )
+                ),
+            )
+        return await super().get_prompt(name, arguments, context)
+
 
 # --------------------------------------------------------------------------- tools
 
 
 def _register_tools(server: MCPServer, core: Core, settings: Settings, store: Store) -> None:
     @server.tool(
+        icons=icons(),
         annotations=read_only("Decompose STL"),
         description=(
             "Call first, right after translating a command into STL (and after every edit of the spec). "
@@ -229,6 +169,7 @@ def _register_tools(server: MCPServer, core: Core, settings: Settings, store: St
         return await core.run(decompose, spec, level, mission)
 
     @server.tool(
+        icons=icons(),
         annotations=read_only("List missions"),
         description=(
             "Call when the person has not named a mission, or to see which exist: the bundled missions "
@@ -242,6 +183,8 @@ def _register_tools(server: MCPServer, core: Core, settings: Settings, store: St
         return await core.run(listing, pool="light")
 
     @server.tool(
+        meta=map_view.tool_meta(settings),
+        icons=icons(),
         annotations=read_only("Describe mission"),
         description=(
             "Call before translating a command for a mission: the mission object (workspace, vehicle, "
@@ -259,6 +202,8 @@ def _register_tools(server: MCPServer, core: Core, settings: Settings, store: St
         return tool_result(result, lead=result.summary)
 
     @server.tool(
+        meta=map_view.tool_meta(settings),
+        icons=icons(),
         annotations=read_only("Check feasibility"),
         description=(
             "Call after decompose_stl succeeded and before plan_mission. Checks with Hamilton-Jacobi "
@@ -311,6 +256,8 @@ def _register_tools(server: MCPServer, core: Core, settings: Settings, store: St
         return tool_result(report, lead=report_lead(report), trim=trim_report, detail=detail)
 
     @server.tool(
+        meta=map_view.tool_meta(settings),
+        icons=icons(),
         annotations=ToolAnnotations(
             title="Plan mission",
             read_only_hint=False,
@@ -356,165 +303,39 @@ def _register_tools(server: MCPServer, core: Core, settings: Settings, store: St
                 description="false (default): the waypoints are left out (plan://{plan_id} has them); true: include them"
             ),
         ] = False,
+        optimal: Annotated[
+            StrictFlag,
+            Field(
+                description="false (default): a good plan in seconds (the first plan, improved briefly); true: prove the optimum (up to time_limit_s)"
+            ),
+        ] = False,
     ) -> Annotated[CallToolResult, PlanResult]:
         from stl_preflight.tools.planning import plan_mission as plan
 
-        result = await core.run(
-            plan,
-            spec,
-            mission,
-            level,
-            objective,
-            time_limit_s,
-            solver,
-            ctx=ctx,
-            settings=settings,
-            store=store,
-            compare_original=compare_original,
-        )
-        return tool_result(result, lead=result.message, trim=trim_plan, detail=detail)
-
-
-def _register_flight_tools(server: MCPServer, core: Core, settings: Settings, store: Store) -> None:
-    async def ask_person(
-        ctx: Context, plan_id: str, backend: str, uri: str | None
-    ) -> Elicit[confirmation.ConfirmFlight] | confirmation.Decision:
-        """The confirmation resolver: gates first, then the dialog in the session's era."""
-        from stl_preflight.tools.execute import check_flight_gates
-
-        proposal: FlightProposal = await core.run(
-            check_flight_gates, plan_id, backend, uri, pool="light", settings=settings, store=store
-        )
-        if not confirmation.can_ask(ctx):
-            return confirmation.Decision(outcome="no_dialog")
-        message = confirmation.question(proposal.summary)
-        if confirmation.is_modern(ctx):
-            return Elicit(message, confirmation.ConfirmFlight)
-        return await confirmation.push(ctx, message, settings.confirm_timeout_s)
-
-    @server.tool(
-        annotations=ToolAnnotations(
-            title="Execute on drone",
-            read_only_hint=False,
-            destructive_hint=True,
-            idempotent_hint=False,
-            open_world_hint=True,
-        ),
-        description=(
-            "Call only after the person agreed to fly this plan_id (from plan_mission). Flies it on sim "
-            "(default, the built-in simulator), a Crazyflie or a PX4/ArduPilot vehicle. Gates, in order: "
-            "the plan exists and was verified, it stays in the geofence and speed limits, the person "
-            "confirmed (a dialog where the client supports it, always; else confirm=true), a link that "
-            "may be a real vehicle needs the server's --allow-real-vehicle and the person's one-time "
-            "approval (the dialog, or a code the server shows the person), preflight passes. Returns a "
-            "flight_id (flight://{flight_id}); after landing, the flown trajectory is checked against "
-            "the spec (robustness, violated_ids = the subformula IDs the flight violated)."
-        ),
-    )
-    async def execute_on_drone(
-        ctx: Context,
-        answer: Annotated[ElicitationResult[confirmation.ConfirmFlight], Resolve(ask_person)],
-        plan_id: Annotated[str, Field(description="a plan_id returned by plan_mission")],
-        backend: Annotated[
-            str, Field(description="sim (default, built-in simulator), crazyflie or mavlink")
-        ] = "sim",
-        uri: Annotated[
-            str | None,
-            Field(
-                description="vehicle link, e.g. radio://0/80/2M/E7E7E7E7E7 or udp:127.0.0.1:14550"
-            ),
-        ] = None,
-        confirm: Annotated[
-            StrictFlag,
-            Field(
-                description="true only after the person agreed to this flight; used only by clients "
-                "that cannot show a confirmation dialog (the others always show it)"
-            ),
-        ] = False,
-        wait: Annotated[
-            StrictFlag,
-            Field(
-                description="true (default): wait for the landing with progress, up to the server's "
-                "limit, and return the post-flight check; false: return the flight_id at once"
-            ),
-        ] = True,
-        approval: Annotated[
-            str | None,
-            Field(
-                description="the one-time approval code the PERSON typed, for a link that may be a "
-                "real vehicle on a client without a confirmation dialog (the server shows the code "
-                "only to the person; never invent one)",
-                max_length=64,
-            ),
-        ] = None,
-    ) -> Annotated[CallToolResult, FlightReport]:
-        from stl_preflight.tools.execute import execute_on_drone as execute
-
-        decision = confirmation.decision_of(answer)
-        if decision.outcome == "no_dialog":
-            confirmed, code = confirm, approval
-        elif decision.outcome == "yes":
-            # The dialog's yes is the person's approval: minted here, never shown to the model.
-            confirmed = True
-            code = (
-                approvals.issue(settings, plan_id, backend, uri, announce=False)
-                if approvals.needed(backend, settings)
-                else None
+        async def planned(
+            report: Report | None = None, cancelled: threading.Event | None = None
+        ) -> CallToolResult:
+            result = await core.run(
+                plan,
+                spec,
+                mission,
+                level,
+                objective,
+                time_limit_s,
+                solver,
+                ctx=ctx,
+                report=report,
+                cancelled=cancelled,
+                settings=settings,
+                store=store,
+                compare_original=compare_original,
+                optimal=optimal,
             )
-        else:
-            raise ToolError(str(confirmation.refusal(decision, plan_id)))
-        result = await core.run(
-            execute,
-            plan_id,
-            backend,
-            uri,
-            confirmed,
-            pool="flight",
-            ctx=ctx,
-            wait=wait,
-            approval=code,
-            settings=settings,
-            store=store,
-        )
-        return tool_result(result, lead=result.message)
+            return tool_result(result, lead=result.message, trim=trim_plan, detail=detail)
 
-    @server.tool(
-        annotations=ToolAnnotations(
-            title="Flight status", read_only_hint=True, idempotent_hint=True, open_world_hint=False
-        ),
-        description=(
-            "Follow a flight started by execute_on_drone (flight_id): its status (in_progress, completed, "
-            "aborted, failed) and, once landed, the post-flight check."
-        ),
-    )
-    async def flight_status(
-        flight_id: Annotated[str, Field(description="a flight_id returned by execute_on_drone")],
-    ) -> Annotated[CallToolResult, FlightReport]:
-        from stl_preflight.tools.execute import flight_status as status
-
-        report = await core.run(status, flight_id, pool="light", settings=settings, store=store)
-        return tool_result(report, lead=report.message)
-
-    @server.tool(
-        annotations=ToolAnnotations(
-            title="Abort flight",
-            read_only_hint=False,
-            destructive_hint=False,
-            idempotent_hint=True,
-            open_world_hint=True,
-        ),
-        description=(
-            "Call at once when the person asks to stop, or something looks wrong: the vehicle of "
-            "flight_id holds and lands (or stops its motors if not airborne yet)."
-        ),
-    )
-    async def abort_flight(
-        flight_id: Annotated[str, Field(description="a flight_id returned by execute_on_drone")],
-    ) -> Annotated[CallToolResult, FlightReport]:
-        from stl_preflight.tools.execute import abort_flight as abort
-
-        report = await core.run(abort, flight_id, pool="light", settings=settings, store=store)
-        return tool_result(report, lead=report.message)
+        if (offer := tasks.offered()) is not None:  # a Tasks client: poll it (server/tasks.py)
+            offer.start(planned, message="planning")
+        return await planned()
 
 
 # --------------------------------------------------------------------------- entry
@@ -531,12 +352,17 @@ def build_server(settings: Settings | None = None, *, read_only: bool = False) -
         description="Check LLM-written STL drone missions before they are planned and flown.",
         instructions=READ_ONLY_INSTRUCTIONS if read_only else INSTRUCTIONS,
         version=__version__,
+        icons=icons(),
         log_level="INFO",
+        # the MCP Apps map view (server/map_view.py); Tasks for plan and flight (server/tasks.py)
+        extensions=[*map_view.extensions(settings), tasks.TasksExtension()],
     )
     core = Core(settings)
     _register_tools(server, core, settings, store)
     if not read_only:
-        _register_flight_tools(server, core, settings, store)
+        register_flight_tools(server, core, settings, store)
     register_resources(server, store)
+    map_view.register_map_data(server, store, settings)
     register_prompts(server, store)
+    register_completions(server)
     return server

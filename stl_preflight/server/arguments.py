@@ -14,7 +14,7 @@ from typing import Any
 
 from pydantic import ValidationError
 
-from stl_preflight.errors import PreflightError, excerpt
+from stl_preflight.errors import PreflightError, did_you_mean, excerpt
 
 
 def expected(prop: dict[str, Any]) -> str:
@@ -56,10 +56,22 @@ def expected(prop: dict[str, Any]) -> str:
     return text
 
 
+def _first_sentence(text: str) -> str:
+    """The first sentence of a schema description (what the argument is, in brief)."""
+    head = text.strip().split(". ", 1)[0].rstrip(".")
+    return head if len(head) <= 300 else head[:299] + "…"
+
+
 def argument_error(
     tool: str, exc: ValidationError, schema: dict[str, Any] | None
 ) -> PreflightError:
-    """The what/fix error for a call of ``tool`` whose arguments failed validation."""
+    """The what/where/fix error for a call of ``tool`` whose arguments failed validation.
+
+    One sentence per argument: which argument, what was sent (a short excerpt) and what
+    it must be, in words from the tool's published input schema (never pydantic's own
+    text or its documentation URL); the fix names each argument with its expected form and
+    what it is. An argument the tool does not have gets "did you mean" its closest name.
+    """
     properties: dict[str, Any] = (schema or {}).get("properties", {})
     problems: dict[str, str] = {}
     for error in exc.errors(include_url=False):
@@ -67,22 +79,28 @@ def argument_error(
         name = str(loc[0]) if loc else "arguments"
         if name in problems:
             continue  # one sentence per argument (a union reports every arm)
+        prop = properties.get(name)
         if error.get("type") == "missing":
-            problems[name] = f"{name} is missing"
-        elif error.get("type") == "extra_forbidden":
+            problems[name] = f"the required argument {name} is missing"
+        elif error.get("type") == "extra_forbidden" or prop is None:
             problems[name] = f"{name} is not an argument of {tool}"
         else:
             problems[name] = (
-                f"{name} = {excerpt(error.get('input'))} is refused ({error.get('msg')})"
+                f"{name} = {excerpt(error.get('input'))} is refused: it must be {expected(prop)}"
             )
     fixes = []
     for name in problems:
         prop = properties.get(name)
         if prop is None:
             known = ", ".join(properties) or "none"
-            fixes.append(f"drop {name} (the arguments of {tool} are: {known})")
+            meant = did_you_mean(name, properties)
+            fixes.append(
+                (f"rename {name} to {meant}" if meant else f"drop {name}")
+                + f" (the arguments of {tool} are: {known})"
+            )
         else:
-            fixes.append(f"{name}: {expected(prop)}")
+            what = _first_sentence(str(prop.get("description") or ""))
+            fixes.append(f"{name}: {expected(prop)}" + (f" — {what}" if what else ""))
     return PreflightError(
         f"invalid arguments for {tool}: " + "; ".join(problems.values()),
         fix="call " + tool + " again with " + "; ".join(fixes),

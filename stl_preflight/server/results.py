@@ -9,9 +9,18 @@ so a client can fetch the whole record later without calling the tool again.
 unless the tool was called with ``detail=true``. Only fields with a default are removed,
 so the trimmed result still validates against the tool's ``outputSchema``:
 
-* feasibility report: grid and cache statistics, per-piece tolerances, timings and
-  picture paths, and lint findings of severity ``info`` (counted in the lead text);
+* feasibility report: grid and cache statistics, per-piece tolerances, timings, picture
+  paths and reach sets (the map view's polygons), the mission object, and lint findings
+  of severity ``info`` (counted in the lead text);
 * plan: the waypoints (their count is noted; ``plan://{plan_id}`` has them all).
+
+Pictures are for the person, not the model: each image carries ``audience: ["user"]`` (a
+client may show it without putting it in the model's context), and a picture larger than
+``PICTURE_CAP_BYTES`` (or past ``PICTURES_CAP_BYTES`` in all) is not inlined; the text says
+which and where it is on the server's disk.
+
+Floats are rounded to ``jsonsafe.RESULT_DECIMALS`` places (solver noise such as
+``0.04999999999999982`` is not information).
 """
 
 from __future__ import annotations
@@ -23,12 +32,18 @@ from pathlib import Path
 from typing import Any
 
 from mcp.server.mcpserver import Image
-from mcp_types import CallToolResult, ContentBlock, ResourceLink, TextContent
+from mcp_types import Annotations, CallToolResult, ContentBlock, ResourceLink, TextContent
 from pydantic import BaseModel
+
+from stl_preflight.jsonsafe import rounded
 
 log = logging.getLogger("stl_preflight.server")
 
 Trim = Callable[[dict[str, Any]], list[str]]
+
+PICTURE_CAP_BYTES = 1_000_000  # one PNG, before base64 (our maps are 50-150 kB)
+PICTURES_CAP_BYTES = 3_000_000  # all PNGs of one result
+FOR_THE_PERSON = Annotations(audience=["user"])
 
 # record kind → (result field holding its ID, URI scheme, what the record holds)
 LINKS: tuple[tuple[str, str, str], ...] = (
@@ -37,7 +52,7 @@ LINKS: tuple[tuple[str, str, str], ...] = (
     ("flight_id", "flight", "the flight and its post-flight check (JSON)"),
 )
 
-_PIECE_EXTRAS = ("tolerance", "value_at_start", "cache_hit", "seconds", "picture")
+_PIECE_EXTRAS = ("tolerance", "value_at_start", "cache_hit", "seconds", "picture", "reach_set")
 _REASON_DEFAULTS: dict[str, Any] = {
     "regions": [],
     "earliest_step": None,
@@ -50,7 +65,7 @@ _REASON_DEFAULTS: dict[str, Any] = {
 def trim_report(data: dict[str, Any]) -> list[str]:
     """Trim a feasibility report in place; what was left out, in words."""
     omitted = []
-    for key in ("grid", "cache_hits", "solves"):
+    for key in ("grid", "cache_hits", "solves", "mission_object"):
         if data.pop(key, None) is not None:
             omitted.append(key)
     timings = data.get("timings") or {}
@@ -110,6 +125,26 @@ def resource_links(data: dict[str, Any]) -> list[ContentBlock]:
     return links
 
 
+def pictures(paths: Any) -> tuple[list[ContentBlock], list[str]]:
+    """The PNGs at ``paths`` as images for the person, within the caps; and those left out."""
+    images: list[ContentBlock] = []
+    skipped: list[str] = []
+    total = 0
+    for picture in paths:
+        path = Path(picture)
+        if not path.is_file():
+            log.warning("picture %s listed in a result does not exist", path)
+            continue
+        size = path.stat().st_size
+        if size > PICTURE_CAP_BYTES or total + size > PICTURES_CAP_BYTES:
+            skipped.append(f"{path} ({size} bytes)")
+            continue
+        total += size
+        image = Image(path=path).to_image_content()
+        images.append(image.model_copy(update={"annotations": FOR_THE_PERSON}))
+    return images, skipped
+
+
 def tool_result(
     model: BaseModel,
     *,
@@ -122,7 +157,7 @@ def tool_result(
     With ``trim`` and ``detail=False`` the bulky fields are left out (the lead says which
     and how to get them).
     """
-    data = model.model_dump(mode="json", by_alias=True)
+    data = rounded(model.model_dump(mode="json", by_alias=True))
     omitted = trim(data) if trim is not None and not detail else []
     content: list[ContentBlock] = []
     texts = [lead] if lead else []
@@ -131,12 +166,15 @@ def tool_result(
     if texts:
         content.append(TextContent(type="text", text="\n".join(texts)))
     content.append(TextContent(type="text", text=json.dumps(data, ensure_ascii=False)))
-    for picture in getattr(model, "pictures", None) or ():
-        path = Path(picture)
-        if path.is_file():
-            content.append(Image(path=path).to_image_content())
-        else:
-            log.warning("picture %s listed in a result does not exist", path)
+    images, skipped = pictures(getattr(model, "pictures", None) or ())
+    if skipped:
+        content.append(
+            TextContent(
+                type="text",
+                text="Pictures too large to include (on the server's disk): " + "; ".join(skipped),
+            )
+        )
+    content += images
     content += resource_links(data)
     return CallToolResult(content=content, structured_content=data)
 

@@ -5,7 +5,7 @@ minutes. Each tool call runs it on a thread of a fixed-size pool, so a burst of 
 queues instead of starving the server: the event loop keeps answering ``tools/list`` and
 resources, and the *light* pool (describe, list, flight status, abort) and the *flight*
 pool (flights waiting to land) keep going while the *heavy* pool (decompose, check, plan)
-is busy (``app.Core``).
+is busy (``core.Core``).
 
 Cancellation: when the client cancels a call or disconnects, the awaiting task is
 cancelled; the job's cancel flag is set, so
@@ -33,10 +33,11 @@ from typing import Any, TypeVar
 import anyio.from_thread
 import anyio.lowlevel
 
+from stl_preflight.progress import ProgressFn
+
 log = logging.getLogger("stl_preflight.server")
 
 T = TypeVar("T")
-ProgressFn = Callable[[float, float | None, str], None]
 Report = Callable[[float, float | None, str], Any]
 
 

@@ -11,11 +11,18 @@
 
 A chain must point one way (``a <= b < c``), and a juxtaposed product after a space in
 its middle operand (``x >= 1 y <= 2``) is rejected as ambiguous (a missing ``&``?).
-Functions (``sqrt``, ``abs``, ``norm``, ``min``, ``max``, ...) are rejected with the
-polynomial form as the fix; ``!=`` with two strict comparisons as the fix.
+``abs(e) op c`` and ``|e| op c`` with a constant ``c`` (either side) become the band
+``-c < e < c`` (``>``: the disjunction ``e > c | e < -c``); other functions (``sqrt``,
+``abs`` elsewhere, ``norm``, ``min``, ``max``, ...) are rejected with the polynomial form
+as the fix; ``!=`` with two strict comparisons as the fix. ``signal(i)`` is the i-th
+state variable.
 
 Errors raised as :class:`Soft` are syntax failures the formula parser may backtrack
 from (a ``(`` that opens a formula rather than an expression); all others are final.
+
+One module past 500 lines on purpose: ``ExprParser`` is one recursive-descent parser of the
+expression rules (comparison chains, arithmetic, the rejected non-polynomial functions and
+their fixes), the base class :mod:`.grammar` extends; its rules call each other.
 """
 
 from __future__ import annotations
@@ -25,9 +32,21 @@ from types import TracebackType
 from typing import TYPE_CHECKING
 
 from stl_preflight.errors import SpecError, excerpt
-from stl_preflight.stl.ast import And, BinOp, CompareOp, Expr, Formula, Neg, Num, Predicate, Var
-from stl_preflight.stl.lexer import FUNCTIONS, Token, canonical_var, tokenize
+from stl_preflight.stl.ast import (
+    And,
+    BinOp,
+    CompareOp,
+    Expr,
+    Formula,
+    Neg,
+    Num,
+    Predicate,
+    Var,
+    linear_form,
+)
+from stl_preflight.stl.lexer import FOREIGN_OPERATORS, FUNCTIONS, Token, canonical_var, tokenize
 from stl_preflight.stl.printer import num_text
+from stl_preflight.stl.sugar import abs_band
 
 if TYPE_CHECKING:
     from stl_preflight.stl.grammar import Names
@@ -78,7 +97,7 @@ class ExprParser:
         self.text = text
         self.names = names
         self.where = where
-        self.toks = tokenize(text, where=where)
+        self.toks = tokenize(text, where=where, multiword=names.multiword)
         self.i = 0
         self.spaced: list[Token] = []  # tokens multiplied by juxtaposition after a space
 
@@ -112,6 +131,7 @@ class ExprParser:
         fix: str | None = None,
         code: str = "syntax",
         soft: bool = False,
+        edits: tuple[tuple[int, int, str], ...] = (),
     ) -> SpecError:
         cls = Soft if soft else SpecError
         pos = tok if isinstance(tok, int) else tok.pos
@@ -123,6 +143,7 @@ class ExprParser:
             fix=fix,
             where=self.where,
             code=code,
+            edits=edits,
         )
         if isinstance(err, Soft):
             err.reach = self.i
@@ -158,20 +179,22 @@ class ExprParser:
     def comparison(self) -> Formula:
         start = self.tok
         self.spaced = []
+        band = self.abs_side()
+        if band is not None:
+            return band
         exprs = [self.expr()]
         if self.at("in") or (self.tok.kind == "name" and self.tok.value.lower() == "in"):
             return self.membership(exprs[0])
         ops: list[CompareOp] = []
+        if self.tok.kind == "op" and self.tok.value in CMP_OPS and self.abs_next():
+            op_tok = self.take()
+            mirrored = self.abs_side(lhs=exprs[0], op=op_tok)
+            if mirrored is not None:
+                return mirrored
         while self.tok.kind == "op" and self.tok.value in CMP_OPS:
             op_tok = self.take()
             if op_tok.value == "!=":
-                raise self.error(
-                    "'!=' (not equal) is not supported",
-                    op_tok,
-                    expected="<=, <, >=, >, ==",
-                    fix="use two strict comparisons: (a < b) | (a > b), or !(a == b)",
-                    code="not_equal",
-                )
+                raise self.not_equal(start, op_tok)
             ops.append(op_tok.value)  # type: ignore[arg-type]
             if len(ops) >= 2:
                 self.check_chain(ops, op_tok)
@@ -194,6 +217,81 @@ class ExprParser:
             )
         preds = [Predicate(exprs[k], ops[k], exprs[k + 1]) for k in range(len(ops))]
         return preds[0] if len(preds) == 1 else And(tuple(preds))
+
+    def not_equal(self, start: Token, op_tok: Token) -> SpecError:
+        """``a != b`` is refused; the fix (and its edit) is ``!(a == b)``."""
+        edits: tuple[tuple[int, int, str], ...] = ()
+        try:
+            self.expr()
+            end = self.toks[self.i - 1].end
+            lhs = self.text[start.pos : op_tok.pos].strip()
+            rhs = self.text[op_tok.end : end].strip()
+            edits = ((start.pos, end, f"!({lhs} == {rhs})"),)
+        except SpecError:
+            pass  # no right side to quote: the fix text alone
+        return self.error(
+            "'!=' (not equal) is not supported",
+            op_tok,
+            expected="<=, <, >=, >, ==",
+            fix="use two strict comparisons: (a < b) | (a > b), or !(a == b)",
+            code="not_equal",
+            edits=edits,
+        )
+
+    # ---- abs(e) op c and |e| op c: the band -c < e < c (see stl.sugar.abs_band)
+    def abs_next(self) -> bool:
+        """The next-but-one token starts ``abs(`` or ``|``."""
+        nxt = self.peek()
+        return (nxt.kind == "op" and nxt.value == "|") or (
+            nxt.kind == "name"
+            and nxt.value.lower() in ("abs", "fabs")
+            and self.peek(2).value == "("
+        )
+
+    def abs_side(self, lhs: Expr | None = None, op: Token | None = None) -> Formula | None:
+        """``abs(e) op c`` (or, with ``lhs``/``op`` already read, ``c op abs(e)``) as its
+        band, when the other side is a constant and nothing else follows; else None with the
+        cursor where it was (the ordinary rules then report ``abs`` with its fix)."""
+        start = self.i
+        tok = self.tok
+        bar = self.at("|")
+        if not (bar or (tok.kind == "name" and tok.value.lower() in ("abs", "fabs"))):
+            return None
+        if not bar and self.peek().value != "(":
+            return None
+        self.take()
+        opener = tok if bar else self.take()
+        try:
+            inner = self.expr()
+            self.expect_close("|" if bar else ")", opener)
+        except Soft:
+            self.i = start
+            return None
+        if lhs is None:
+            if not (self.tok.kind == "op" and self.tok.value in CMP_OPS and self.tok.value != "!="):
+                self.i = start
+                return None
+            op = self.take()
+            other = self.expr_or_none()
+        else:
+            other = lhs
+        form = linear_form(other) if other is not None else None
+        if (
+            op is None
+            or form is None
+            or form[0]
+            or (self.tok.kind == "op" and self.tok.value in CMP_OPS)
+        ):
+            self.i = start
+            return None
+        cmp = op.value if lhs is None else _flip_any(op.value)
+        return abs_band(inner, cmp, form[1])  # type: ignore[arg-type]
+
+    def expr_or_none(self) -> Expr | None:
+        try:
+            return self.expr()
+        except Soft:
+            return None
 
     def membership(self, e: Expr) -> Formula:
         """``e in [a, b]`` (also ``∈``, ``(a, b)``, ``[a, b)``) → ``a <= e & e <= b``."""
@@ -310,7 +408,9 @@ class ExprParser:
             return e
         if tok.kind in ("var", "name"):
             if tok.kind == "name" and tok.value.lower() in FUNCTIONS and self.peek().value == "(":
-                raise self.function_error(tok)
+                # soft for abs: a "(" tried as arithmetic first is retried as a formula,
+                # where abs(e) < c is a band
+                raise self.function_error(tok, soft=tok.value.lower() in ("abs", "fabs"))
             named = self.expr_name(tok)
             if named is not None:
                 self.take()
@@ -324,7 +424,8 @@ class ExprParser:
                     expected="a state variable or a number",
                     fix=f"compare state variables, e.g. x >= 1; use {tok.value} on its own as a formula",
                     code="not_an_expression",
-                    soft=not (
+                    soft=self.peek(2).value in ("true", "false")  # (a == true)
+                    or not (
                         nxt.value in CMP_OPS + ARITH_OPS
                         or (prev and prev.value in CMP_OPS + ARITH_OPS)
                     ),
@@ -356,6 +457,9 @@ class ExprParser:
         """The expression a name or var token means, or None if it is not one."""
         sv = self.names.state_vars
         name = tok.value
+        if tok.kind == "var" and name.startswith("#"):  # signal(i): the i-th state variable
+            k = int(name[1:])
+            return Var(sv[k]) if k < len(sv) else None
         if tok.kind == "var":
             return Var(name) if name in sv else None
         if name in self.names.texts and not (name in self.names.stack and name in sv):
@@ -372,6 +476,14 @@ class ExprParser:
     def unknown_variable(self, tok: Token) -> SpecError:
         sv = ", ".join(self.names.state_vars)
         spelled = self.text[tok.pos : tok.end]
+        if tok.value.lower() in FOREIGN_OPERATORS:
+            return self.error(
+                f"{excerpt(spelled)} is an operator of other STL tools that this STL does not have",
+                tok,
+                expected="a state variable or a number",
+                fix=FOREIGN_OPERATORS[tok.value.lower()],
+                code="unsupported_operator",
+            )
         canon = tok.value if tok.kind == "var" else canonical_var(tok.value)
         if canon is not None and canon != spelled:
             message = f"{excerpt(spelled)} means {canon}, which this vehicle does not have"
@@ -392,7 +504,7 @@ class ExprParser:
             code="unknown_variable",
         )
 
-    def function_error(self, tok: Token) -> SpecError:
+    def function_error(self, tok: Token, *, soft: bool = False) -> SpecError:
         opener = self.peek()
         depth, k = 0, self.i + 1
         while k < len(self.toks) - 1:
@@ -433,8 +545,13 @@ class ExprParser:
             expected="a polynomial in the state variables (+ - * / ^ and numbers)",
             fix=f"use the polynomial form: {example}",
             code="function",
+            soft=soft,
         )
 
 
 def _flip(op: str) -> str:
     return {">=": "<=", ">": "<", "<=": ">=", "<": ">"}[op]
+
+
+def _flip_any(op: str) -> str:
+    return "==" if op == "==" else _flip(op)

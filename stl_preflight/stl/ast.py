@@ -5,9 +5,18 @@ Two layers:
 * **Expressions** over the vehicle's state variables (``x``, ``y``, ``vx``, ...):
   ``Num``, ``Var``, ``Neg``, ``BinOp`` (``+ - * / ^``).
 * **Formulas**: the minimal core ``BoolConst``, ``Predicate``, ``Ref``, ``Not``, ``And``,
-  ``Or``, ``Always``, ``Eventually``, ``Until``. Sugar (``->``, ``<->``, chained
-  comparisons) is desugared by the parser into this core, so every semantics
-  (robustness, decomposition, reachability, MILP) is a function over nine node types.
+  ``Or``, ``Always``, ``Eventually``, ``Until``, and the past-time ``Once``,
+  ``Historically``, ``Since``. Sugar (``->``, ``<->``, ``xor``, ``X``, ``R``, ``W``, chained
+  comparisons, ``abs`` bands) is desugared by the parser into this core
+  (:mod:`stl_preflight.stl.sugar`), so every semantics (robustness, decomposition,
+  reachability, MILP) is a function over twelve node types. An ``Or``/``And`` that defines
+  ``->`` / ``<->`` remembers it in ``sugar`` (not compared), so the printer writes the
+  operator back.
+
+Past-time operators look back from the step ``t`` they are evaluated at: the window of
+``O[a,b]``/``H[a,b]``/``S[a,b]`` is ``[t-b, t-a] ∩ [0, t]`` (only what has happened; an
+omitted interval is ``[0, ∞)``, i.e. "since the start"). Reachability has no backward
+-in-time tube for them: a spec that uses them is decided by the planner (the joint check).
 
 Nodes are never mutated: rewrites build new trees. ``And``/``Or`` hold a tuple of two or
 more children; the parser flattens un-parenthesised chains (``a & b & c`` is one ``And``)
@@ -205,14 +214,26 @@ class Not:
     arg: Formula
 
 
+#: how an ``Or`` / ``And`` was written, when it is the definition of an operator that the
+#: printer keeps: ``"->"`` for ``Or((Not(a), b))`` written ``a -> b``, ``"<->"`` for
+#: ``And((Or((Not(a), b)), Or((a, Not(b)))))`` written ``a <-> b``; ``""`` otherwise.
+Sugar: TypeAlias = Literal["", "->", "<->"]
+
+
 @dataclass(frozen=True)
 class And:
+    """``args[0] & args[1] & ...``; ``sugar`` (not compared) is how it was written."""
+
     args: tuple[Formula, ...]
+    sugar: Sugar = field(default="", compare=False)
 
 
 @dataclass(frozen=True)
 class Or:
+    """``args[0] | args[1] | ...``; ``sugar`` (not compared) is how it was written."""
+
     args: tuple[Formula, ...]
+    sugar: Sugar = field(default="", compare=False)
 
 
 @dataclass(frozen=True)
@@ -240,8 +261,65 @@ class Until:
     right: Formula
 
 
-Formula: TypeAlias = BoolConst | Predicate | Ref | Not | And | Or | Always | Eventually | Until
-TEMPORAL = (Always, Eventually, Until)
+@dataclass(frozen=True)
+class Once:
+    """``O[a,b] arg``: ``arg`` held at some step of the past window ``[t-b, t-a] ∩ [0, t]``."""
+
+    interval: Interval
+    arg: Formula
+
+
+@dataclass(frozen=True)
+class Historically:
+    """``H[a,b] arg``: ``arg`` held at every step of the past window ``[t-b, t-a] ∩ [0, t]``."""
+
+    interval: Interval
+    arg: Formula
+
+
+@dataclass(frozen=True)
+class Since:
+    """``left S[a,b] right``: ``right`` at some t' of ``[t-b, t-a] ∩ [0, t]``, ``left`` at every step of (t', t]."""
+
+    interval: Interval
+    left: Formula
+    right: Formula
+
+
+Formula: TypeAlias = (
+    BoolConst
+    | Predicate
+    | Ref
+    | Not
+    | And
+    | Or
+    | Always
+    | Eventually
+    | Until
+    | Once
+    | Historically
+    | Since
+)
+PAST = (Once, Historically, Since)
+TEMPORAL = (Always, Eventually, Until, *PAST)
+
+
+def past_steps(
+    interval: Interval, time_unit: TimeUnit, time_step_s: float, horizon_steps: int
+) -> tuple[int, int | None]:
+    """The look-back range ``(a, b)`` in steps of a past-time interval (``b`` None: unbounded).
+
+    The same conversion as :meth:`Interval.to_steps`, except that an omitted end means
+    "back to the start" (``[0, ∞)``), not the horizon: ``H φ`` at step 80 of a 60-step
+    mission still reads step 0.
+    """
+    a, b = interval.to_steps(time_unit, time_step_s, horizon_steps)
+    return a, (None if interval.hi is None else b)
+
+
+def has_past(f: Formula) -> bool:
+    """True if a past-time operator (``O``, ``H``, ``S``) occurs anywhere in ``f``."""
+    return any(isinstance(g, PAST) for g in distinct_nodes(f))
 
 
 def children(f: Formula) -> tuple[Formula, ...]:
@@ -250,7 +328,7 @@ def children(f: Formula) -> tuple[Formula, ...]:
         return ()
     if isinstance(f, Ref):
         return (f.body,)
-    if isinstance(f, (Not, Always, Eventually)):
+    if isinstance(f, (Not, Always, Eventually, Once, Historically)):
         return (f.arg,)
     if isinstance(f, (And, Or)):
         return f.args
@@ -347,7 +425,7 @@ class LooseTemporal:
     op: str
     right_pos: int
     end: int
-    temporal: str = "G"  # the unary operator: "G" or "F"
+    temporal: str = "G"  # the unary operator: "G", "F" (or the past-time "O", "H")
 
     def parts(self, source: str) -> tuple[str, str, str, str]:
         """``(operator, body, binary operator, right)`` as written in ``source``."""

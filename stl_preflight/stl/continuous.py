@@ -19,6 +19,10 @@ over an interval — the body of ``G`` and the left side of ``U``, at any depth 
 takes its minimum over the continuous time between the steps of its window. ``F`` and
 the right side of ``U`` are met at a step. This module supplies the ``between`` hook of
 that evaluator: ``m[k] = min_{t ∈ [kΔ, (k+1)Δ]} rho(φ, t)`` for a state formula ``φ``.
+The past-time operators take it the same way (``H`` like ``G``, the left side of ``S``
+like that of ``U``, ``O`` and the right side of ``S`` at steps): the left side of ``S``
+must hold on ``(t', t]``, and on a continuous path the infimum over that half-open
+interval is the minimum over its closure, so ``m`` is exact there too.
 
 **Exact for linear predicates.** Each predicate ``a·s ≤ b`` has margin ``b − a·s(t)``, a
 polynomial of degree ≤ 2 on each segment; ``rho(φ, t)`` is a min/max combination of such
@@ -41,6 +45,11 @@ reported so that a caller can say how pessimistic a negative value may be.
 Windows follow the horizon rule: :func:`path_robustness` judges the spec on
 ``[0, horizon_steps·Δ]`` only (the flight ends there), so a window is intersected with
 it; an empty ``F``/``U`` window gives ``−inf``, an empty ``G`` window ``+inf``.
+
+One module past 500 lines on purpose: the piece-wise polynomial path, the compiled formula
+tree, the interval bounds and the root finding are one algorithm (the bound of a leaf on a
+piece is exact only because the same polynomial pieces are bounded and searched), and
+its soundness argument above reads against all of it at once.
 """
 
 from __future__ import annotations
@@ -48,7 +57,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -366,11 +375,11 @@ def _compile(f: Formula, negate: bool, leaves: list[_Leaf]) -> _Node:
 def _combine(node: _Node, vals: list[Array]) -> Array:
     kind = node[0]
     if kind == "leaf":
-        return vals[node[1]]
+        return cast("Array", vals[node[1]])
     if kind == "const":
         return np.asarray(node[1], dtype=np.float64)
     parts = [_combine(c, vals) for c in node[1]]
-    return np.minimum.reduce(parts) if kind == "min" else np.maximum.reduce(parts)
+    return cast("Array", np.minimum.reduce(parts) if kind == "min" else np.maximum.reduce(parts))
 
 
 def _conjuncts(node: _Node) -> list[_Node]:
@@ -592,7 +601,7 @@ class _Between:
             self.error_bound = max(self.error_bound, float(np.max(gap[finite])))
         if not np.all(finite | np.isinf(sampled)):
             self.error_bound = math.inf
-        return lower
+        return cast("Array", lower)
 
 
 @dataclass(frozen=True)

@@ -66,6 +66,7 @@ from stl_preflight.stl.ast import (
     TimeUnit,
     Until,
     conj,
+    has_past,
     unref,
 )
 from stl_preflight.stl.printer import to_text
@@ -111,6 +112,13 @@ class Subformula:
     parent: Formula | None
     parent_text: str | None
     origin: int
+
+    @property
+    def past_time(self) -> bool:
+        """The piece uses a past-time operator (``O``, ``H``, ``S``): no reachability
+        tube looks backwards, so ``check_feasibility`` leaves it to the joint planner check.
+        The rewrite rules themselves are pointwise identities and stay sound with them."""
+        return has_past(self.formula)
 
 
 @dataclass(frozen=True)
@@ -289,17 +297,15 @@ def decompose(
     spec: Spec | Formula,
     level: int,
     *,
-    horizon_steps: int | None = None,
     set_size: SetSizeFn | None = None,
 ) -> Decomposition:
     """Decompose ``spec`` at ``level`` (0, 1 or 2) into a conjunction of subformulas.
 
     ``set_size(formula)`` (optional) estimates the size of a state formula's satisfying
-    set; the level-2 split keeps the smallest under ``F``. ``horizon_steps`` is accepted
-    for symmetry with the other entry points: intervals stay symbolic (``hi=None``, the
-    horizon, is kept as ``None`` in ``G[0,b]`` from an until), so it changes nothing.
+    set; the level-2 split keeps the smallest under ``F``. Intervals stay symbolic, in the
+    spec's units (``hi=None``, the horizon, is kept as ``None`` in ``G[0,b]`` from an
+    until), so no mission horizon is needed here.
     """
-    del horizon_steps  # intervals are kept in the spec's units; see the docstring
     if isinstance(level, bool) or level not in LEVEL_RULES:
         raise SpecError(
             f"decomposition level must be 0, 1 or 2, got {level!r}",

@@ -1,4 +1,4 @@
-"""Evaluate expressions and predicates on numpy values (one code path for every room).
+"""Evaluate expressions and predicates on numpy values (one code path for the monitor, the lint and the grids).
 
 Robustness over a trajectory (:mod:`stl_preflight.stl.robustness`), implicit surfaces on
 a reachability grid (:mod:`stl_preflight.reach.surfaces`) and set masks over a map all

@@ -3,15 +3,16 @@
 Grammar (precedence from tightest to loosest; hand-written recursive descent)::
 
     formula    := iff
-    iff        := implies ("<->" iff)?             # right-assoc, loosest
+    iff        := implies (("<->" | "xor") iff)?   # right-assoc, loosest
     implies    := or ("->" implies)?               # right-assoc
     or         := and ("|" and)*                   # one n-ary Or per chain
     and        := until ("&" until)*               # one n-ary And per chain
-    until      := unary ("U" interval? until)?     # right-assoc
-    unary      := ("!" | "G" interval? | "F" interval?) unary | primary
-    primary    := "(" formula ")" | comparison | name | "true" | "false"
-                | "U" interval? "(" formula "," formula ")"
+    until      := unary (("U" | "R" | "W") interval? until)?   # right-assoc
+    unary      := ("!" | "X" | "G" interval? | "F" interval?) unary | primary
+    primary    := ("(" formula ")" | comparison | name | "true" | "false"
+                | "U" interval? "(" formula "," formula ")") ("==" ("true" | "false"))?
     comparison := expr (cmp expr)+                 # 1 <= x <= 4 → And(1 <= x, x <= 4)
+                | ("abs(" expr ")" | "|" expr "|") cmp constant   # a band, stl.sugar
                 | expr ("in" | "∈") "[" expr "," expr ("]" | ")")   # → And(a <= e, e <= b)
     expr       := term (("+" | "-") term)*
     term       := neg (("*" | "/") neg | neg)*      # juxtaposition: 2x, 2 x, 2(x+1) = 2*...
@@ -22,12 +23,18 @@ Grammar (precedence from tightest to loosest; hand-written recursive descent)::
 Unary operators bind tightest: the body of ``G``/``F``/``!`` is the *following unary
 expression*, so ``G[0,5] a & b`` is ``And(G[0,5] a, b)``; write ``G[0,5](a & b)`` for
 the other reading. Then ``U``, then ``&``, ``|``, ``->``, and ``<->`` loosest.
-``a -> b`` is ``Or(Not a, b)``; ``a <-> b`` is ``And(Or(!a, b), Or(a, !b))``.
+``a -> b`` is ``Or(Not a, b)``; ``a <-> b`` is ``And(Or(!a, b), Or(a, !b))`` (both
+remember the arrow in ``sugar`` for the printer); ``xor``, ``X``, ``R``, ``W`` and the
+``abs`` bands are their definitions (:mod:`~stl_preflight.stl.sugar`). The spellings of
+other tools and datasets (``negation``, ``imply``, ``equal``, ``alw_[a,b]``, ``[]``, ``<>``,
+``signal(i)``, ``x[t]``, names with spaces, ...) are the lexer's
+(:mod:`~stl_preflight.stl.lexer`); bounds with units are :mod:`~stl_preflight.stl.clock`'s.
 ``a & b & c`` is one ``And``; ``(a & b) & c`` keeps the parenthesised ``And`` nested
 (so the printer round-trips); a chained comparison is one nested ``And`` of
 ``Predicate`` s. Intervals: ``[a,b]``, ``[a,b)``, ``[a:b]``, ``_[a,b]``, ``_{[a,b]}``,
-``{a,b}``; ``b`` may be ``inf``/``∞`` (= the horizon); no interval is
-``Interval(0, None)``, the mission horizon.
+``{a,b}``, ``_(a,b]`` (open start, in steps); ``b`` may be ``inf``/``∞``/``infty``/
+``infinite`` (= the horizon); a bound may be an expression of numbers and numeric entries,
+with a unit (``5 s``); no interval is ``Interval(0, None)``, the mission horizon.
 
 A ``(`` is first tried as the start of an arithmetic comparison (``(x + 1) <= 3``) and,
 when that fails, as a parenthesised formula (``(a & b)``).
@@ -41,8 +48,10 @@ expression (``"dist": "x + y"``, ``"vx": "dx/dt"``) is an expression alias, inli
 where it is compared. A state variable is only valid inside a comparison. Every entry
 is checked, used or not; a cycle among entries is an error that shows the cycle.
 
-Rejected with a fix in the error: ``!=`` (use two strict comparisons), functions such
-as ``sqrt``/``abs``/``norm``/``max`` (the polynomial form is suggested), a chain that
+Rejected with a fix in the error (and, where the fix is a change of the text, with it as
+``SpecError.edits``): ``!=`` (``!(a == b)``), operator words of other tools that this STL
+lacks (``rise``, ``fall``, ``prev``, ...), functions such as ``sqrt``/``norm``/``max`` and
+``abs`` outside a band (the polynomial form is suggested), a chain that
 points both ways, ``x >= 1 y <= 2`` (a missing ``&``, or ``1*y``?), intervals with
 round brackets, units, negative or reversed bounds. Every error is a
 :class:`~stl_preflight.errors.SpecError` with ``where`` (``stl_formula``,
@@ -72,7 +81,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from stl_preflight.config import InputLimits
-from stl_preflight.errors import SpecError, excerpt
+from stl_preflight.errors import TRUNCATED_FIX, SpecError, did_you_mean, excerpt, json_truncated
 from stl_preflight.stl.ast import (
     BoolConst,
     Expr,
@@ -83,8 +92,9 @@ from stl_preflight.stl.ast import (
     is_temporal_free,
 )
 from stl_preflight.stl.budget import check_formula, check_texts, too_deep
+from stl_preflight.stl.clock import Clock, WantsSeconds
 from stl_preflight.stl.grammar import FormulaParser, Names
-from stl_preflight.stl.lexer import is_name
+from stl_preflight.stl.lexer import is_keyword, is_multiword_name, is_name
 from stl_preflight.stl.printer import num_text
 
 __all__ = [
@@ -120,13 +130,19 @@ def parse_formula(
     state_vars: Sequence[str] = DEFAULT_STATE_VARS,
     where: str = "stl_formula",
     limits: InputLimits | None = None,
+    time_unit: TimeUnit = "step",
+    time_step_s: float | None = None,
 ) -> Formula:
-    """Parse one formula text; names resolve to ``predicates`` texts, then ``regions``."""
+    """Parse one formula text; names resolve to ``predicates`` texts, then ``regions``.
+
+    Interval numbers are in ``time_unit``; a bound with a unit is converted with
+    ``time_step_s`` (see :mod:`~stl_preflight.stl.clock`)."""
     limits = limits if limits is not None else InputLimits()
     texts = _predicate_texts(predicates or {})
     text = _text(text, where)
     check_texts({where: text, **_entry_wheres(texts)}, limits)
-    names = Names(texts, regions, state_vars, limits)
+    clock = Clock(time_unit, explicit=True, time_step_s=time_step_s)
+    names = Names(texts, regions, state_vars, limits, clock)
     formula = _parse(text, names, where)[0]
     check_formula(formula, limits, where=where)
     return formula
@@ -138,14 +154,18 @@ def parse_entries(
     regions: Mapping[str, Formula] | None = None,
     state_vars: Sequence[str] = DEFAULT_STATE_VARS,
     limits: InputLimits | None = None,
+    time_unit: TimeUnit = "step",
+    time_step_s: float | None = None,
 ) -> dict[str, Formula | Expr]:
     """Every ``atomic_predicates`` entry parsed once, sharing one name table: a formula
     entry → its body, an expression alias → its expression (linear in the entries, where
-    parsing each name on its own would re-read all of them)."""
+    parsing each name on its own would re-read all of them). Interval numbers are in
+    ``time_unit`` (pass the parsed spec's: it may have been inferred from units)."""
     limits = limits if limits is not None else InputLimits()
     texts = _predicate_texts(predicates)
     check_texts(_entry_wheres(texts), limits)
-    names = Names(texts, regions, state_vars, limits)
+    clock = Clock(time_unit, explicit=True, time_step_s=time_step_s)
+    names = Names(texts, regions, state_vars, limits, clock)
     out: dict[str, Formula | Expr] = {}
     try:
         for name in texts:
@@ -194,13 +214,19 @@ def spec_object(spec: Mapping[str, Any] | str) -> dict[str, Any]:
     except RecursionError:
         raise too_deep("spec", InputLimits().max_nesting_depth) from None
     except json.JSONDecodeError as exc:
+        cut = json_truncated(exc)
         raise SpecError(
-            f"the spec is not valid JSON: {exc.msg}",
+            (
+                "the spec's JSON is truncated (it ends before the object is complete): "
+                if cut
+                else "the spec is not valid JSON: "
+            )
+            + exc.msg,
             source=text,
             position=exc.pos,
             where="spec",
             expected='a JSON object {"stl_formula": ..., "atomic_predicates": {...}}',
-            fix="send valid JSON (double quotes, no trailing commas)",
+            fix=TRUNCATED_FIX if cut else "send valid JSON (double quotes, no trailing commas)",
             code="json",
         ) from None
     if not isinstance(data, dict):
@@ -219,13 +245,17 @@ def parse_spec(
     regions: Mapping[str, Formula] | None = None,
     state_vars: Sequence[str] = DEFAULT_STATE_VARS,
     limits: InputLimits | None = None,
+    time_step_s: float | None = None,
 ) -> Spec:
     """Parse the paper's spec JSON (a dict or its JSON text) into a :class:`Spec`.
 
     Keys are matched case-insensitively (``STL_formula``); a text that is not a JSON
     object is parsed as a bare formula. Every ``atomic_predicates`` entry is checked,
     used or not. ``limits`` (default ``InputLimits()``) are the budgets of the module
-    docstring; beyond them a ``BudgetError``.
+    docstring; beyond them a ``BudgetError``. ``time_step_s`` (the mission's) converts
+    bounds written with units (``[0, 5 s]``) and gives ``X`` its length in seconds;
+    without it and without a ``time_unit``, bounds with units make the spec's unit ``s``
+    (:mod:`~stl_preflight.stl.clock`).
     """
     limits = limits if limits is not None else InputLimits()
     if isinstance(spec, str):
@@ -258,11 +288,17 @@ def parse_spec(
         )
     texts = _predicate_texts(raw_preds)
     check_texts({"stl_formula": formula_text, **_entry_wheres(texts)}, limits)
-    time_unit = normalize_time_unit(fields.get("time_unit"))
-    names = Names(texts, regions, state_vars, limits)
-    formula, loose = _parse(formula_text, names, "stl_formula", check_all=True)
+    given = fields.get("time_unit")
+    clock = Clock(normalize_time_unit(given), given is not None, time_step_s)
+    try:
+        names = Names(texts, regions, state_vars, limits, clock)
+        formula, loose = _parse(formula_text, names, "stl_formula", check_all=True)
+    except WantsSeconds:
+        clock = Clock("s", explicit=False, time_step_s=time_step_s, inferred=True)
+        names = Names(texts, regions, state_vars, limits, clock)
+        formula, loose = _parse(formula_text, names, "stl_formula", check_all=True)
     check_formula(formula, limits, entries=names.cache.values())
-    return Spec(formula, tuple(texts.items()), time_unit, source=formula_text, loose=loose)
+    return Spec(formula, tuple(texts.items()), clock.time_unit, source=formula_text, loose=loose)
 
 
 def _entry_wheres(texts: Mapping[str, str]) -> dict[str, str]:
@@ -299,19 +335,40 @@ def normalize_time_unit(value: object) -> TimeUnit:
     return unit
 
 
+#: what LLMs call the spec's keys (underscores removed) → the real key
+KEY_ALIASES = {
+    "formula": "stl_formula",
+    "stl": "stl_formula",
+    "spec": "stl_formula",
+    "specification": "stl_formula",
+    "ltlformula": "stl_formula",
+    "predicates": "atomic_predicates",
+    "atoms": "atomic_predicates",
+    "propositions": "atomic_predicates",
+    "atomicpropositions": "atomic_predicates",
+    "aps": "atomic_predicates",
+    "unit": "time_unit",
+    "timeunits": "time_unit",
+    "units": "time_unit",
+}
+
+
 def _spec_fields(spec: Mapping[str, Any]) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for key, value in spec.items():
         norm = re.sub(r"[\s\-]+", "_", str(key).strip()).lower()
         if norm not in ALLOWED_KEYS:
+            meant = KEY_ALIASES.get(norm.replace("_", "")) or did_you_mean(norm, ALLOWED_KEYS)
+            if meant in {re.sub(r"[\s\-]+", "_", str(k).strip()).lower() for k in spec}:
+                meant = None  # the real key is there too: this one is extra
             raise SpecError(
                 f"unknown key {excerpt(key)} in the spec",
                 where="spec",
                 expected="only the keys " + ", ".join(ALLOWED_KEYS),
-                fix=f"remove {excerpt(key)}; the spec has exactly the keys "
-                + ", ".join(ALLOWED_KEYS),
+                fix=(f"rename {excerpt(key)} to {meant!r}" if meant else f"remove {excerpt(key)}")
+                + "; the spec has exactly the keys " + ", ".join(ALLOWED_KEYS),
                 code="unknown_key",
-            )
+            )  # fmt: skip
         if norm in out:
             raise SpecError(
                 f"the spec gives {norm} twice",
@@ -328,12 +385,13 @@ def _predicate_texts(raw: Mapping[str, Any]) -> dict[str, str]:
     for key, value in raw.items():
         name = str(key).strip()
         where = f"atomic_predicates['{name}']"
-        if not is_name(name):
+        if not (is_name(name) or (is_multiword_name(name) and not is_keyword(name))):
             raise SpecError(
                 f"{excerpt(name)} is not a usable predicate name",
                 where="atomic_predicates",
-                fix="use letters, digits and _ starting with a letter (not an operator word "
-                "such as G, F, U, and, not, always)",
+                fix="use letters, digits and _ starting with a letter, words joined by spaces "
+                "or hyphens (white gazebo), and not an operator word such as G, F, U, X, "
+                "and, not, always, next",
                 code="bad_name",
             )
         if isinstance(value, bool):

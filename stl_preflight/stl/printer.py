@@ -6,11 +6,17 @@ parentheses that keep it unambiguous to a reader as well as to the parser:
 
 * ``&`` / ``|`` chains print flat: ``a & b & c``; a nested ``And`` inside an ``And``
   (or ``Or`` inside ``Or``) keeps its parentheses, so does any mix of ``&`` and ``|``
-  and any ``U`` that is an operand: ``(a | b) & c``, ``(a U[0,5] b) & c``.
+  and any ``U`` (or ``S``) that is an operand: ``(a | b) & c``, ``(a U[0,5] b) & c``.
+* past-time operators print like the future ones: ``O[0,5] b``, ``H a``, ``a S[0,5] b``.
 * unary operators print tight: ``!o1``, ``G[0,10] !o1``, ``F[0,5] G[0,2] g1``; a binary
   body or a comparison under them is parenthesised: ``G[0,60](!o1 & !o2)``,
   ``!(x >= 1)``; a ``G``/``F`` with a bare body followed by an operand without temporal
   operators is parenthesised too: ``(G[0,30] !o1) & !o2`` (see ``LooseTemporal``).
+* implications and equivalences print as written: ``a -> b``, ``a <-> b`` (the parser's
+  ``Or``/``And`` with ``sugar``, see :mod:`stl_preflight.stl.sugar`); both are right-
+  associative and looser than ``|`` (``<->`` loosest), so only an implication on the left
+  of ``->`` (or an equivalence on either side of ``->``, or on the left of ``<->``) is
+  parenthesised: ``(a -> b) -> c``, ``a -> b -> c``, ``a & b -> c``.
 * intervals ``[a,b]``, ``[a,b)``, ``[a,inf]``; the horizon interval ``[0,inf]`` prints as
   nothing (``G !o1``).
 * numbers in shortest form, integers without ``.0``: ``x >= 1``, ``y <= 2.5``;
@@ -30,20 +36,24 @@ from stl_preflight.stl.ast import (
     Eventually,
     Expr,
     Formula,
+    Historically,
     Interval,
     Neg,
     Not,
     Num,
+    Once,
     Or,
     Predicate,
     Ref,
+    Since,
     TimeUnit,
     Until,
     Var,
     is_temporal_free,
     refs,
 )
-from stl_preflight.stl.lexer import tokenize
+from stl_preflight.stl.lexer import is_multiword_name, tokenize
+from stl_preflight.stl.sugar import unsugar
 
 __all__ = ["expr_text", "interval_text", "num_text", "to_spec_dict", "to_text"]
 
@@ -106,7 +116,7 @@ def expr_text(e: Expr) -> str:
 
 def _is_tight(f: Formula) -> bool:
     """Formulas that need no parentheses as the operand of a unary operator."""
-    return isinstance(f, (BoolConst, Ref, Not, Always, Eventually))
+    return isinstance(f, (BoolConst, Ref, Not, Always, Eventually, Once, Historically))
 
 
 def _unary_operand(f: Formula) -> str:
@@ -117,7 +127,7 @@ def _unary_operand(f: Formula) -> str:
 def _chain_arg(f: Formula) -> str:
     """An argument of an ``&``/``|`` chain: nested chains and ``U`` are parenthesised."""
     text = to_text(f)
-    return f"({text})" if isinstance(f, (And, Or, Until)) else text
+    return f"({text})" if isinstance(f, (And, Or, Until, Since)) else text
 
 
 def _until_arg(f: Formula) -> str:
@@ -128,8 +138,10 @@ def _until_arg(f: Formula) -> str:
 def _ends_loose(f: Formula) -> bool:
     """Printed, ``f`` ends in a ``G``/``F`` whose body has no parentheses (``!G[0,5] a``)."""
     if isinstance(f, Not):
-        return isinstance(f.arg, (Not, Always, Eventually)) and _ends_loose(f.arg)
-    if isinstance(f, (Always, Eventually)):
+        return isinstance(f.arg, (Not, Always, Eventually, Once, Historically)) and _ends_loose(
+            f.arg
+        )
+    if isinstance(f, (Always, Eventually, Once, Historically)):
         return _is_tight(f.arg)
     return False
 
@@ -142,8 +154,27 @@ def _guard(text: str, left: Formula, right: Formula) -> str:
     return text
 
 
+def _arrow(f: Formula) -> str:
+    """``->`` / ``<->`` if ``f`` prints as an implication or equivalence, else ``""``."""
+    parts = unsugar(f)
+    return parts[0] if parts else ""
+
+
+def _arrow_text(op: str, left: Formula, right: Formula) -> str:
+    # both are right-associative and <-> is the looser: a -> b -> c, a -> b <-> c
+    wrap_left = _arrow(left) != "" if op == "->" else _arrow(left) == "<->"
+    wrap_right = op == "->" and _arrow(right) == "<->"
+    lt = to_text(left)
+    lt = f"({lt})" if wrap_left else _guard(lt, left, right)
+    rt = to_text(right)
+    return f"{lt} {op} {f'({rt})' if wrap_right else rt}"
+
+
 def to_text(f: Formula) -> str:
     """Canonical text of ``f`` (``Ref`` prints as its name)."""
+    parts = unsugar(f)
+    if parts is not None:
+        return _arrow_text(*parts)
     if isinstance(f, BoolConst):
         return "true" if f.value else "false"
     if isinstance(f, Predicate):
@@ -159,6 +190,14 @@ def to_text(f: Formula) -> str:
     if isinstance(f, Until):
         left = _guard(_until_arg(f.left), f.left, f.right)
         return f"{left} U{interval_text(f.interval)} {_until_arg(f.right)}"
+    # past-time operators (O, H, S): printed like F, G, U
+    if isinstance(f, (Once, Historically)):
+        head = ("O" if isinstance(f, Once) else "H") + interval_text(f.interval)
+        body = _unary_operand(f.arg)
+        return head + body if body.startswith("(") else f"{head} {body}"
+    if isinstance(f, Since):
+        left = _guard(_until_arg(f.left), f.left, f.right)
+        return f"{left} S{interval_text(f.interval)} {_until_arg(f.right)}"
     sep = " & " if isinstance(f, And) else " | "
     args = f.args
     return sep.join(
@@ -183,7 +222,9 @@ def to_spec_dict(
     todo = list(needed)
     while todo:
         name = todo.pop()
-        for tok in tokenize(predicates[name], where=f"atomic_predicates['{name}']"):
+        multiword = [n for n in predicates if is_multiword_name(n)]
+        where = f"atomic_predicates['{name}']"
+        for tok in tokenize(predicates[name], where=where, multiword=multiword):
             if tok.kind == "name" and tok.value in predicates and tok.value not in needed:
                 needed.add(tok.value)
                 todo.append(tok.value)

@@ -13,6 +13,13 @@ The standard space-robustness of Donzé & Maler (the paper's eqs. 4-7), on integ
 * ``F[a,b] φ``: ``rho(t) = max_{t' ∈ [t+a, t+b]} rho(φ, t')``.
 * ``φ1 U[a,b] φ2``:
   ``rho(t) = max_{t' ∈ [t+a, t+b]} min(rho(φ2, t'), min_{t'' ∈ [t, t']} rho(φ1, t''))``.
+* Past time (Donzé & Maler's past operators; rtamt's discrete-time semantics), over the
+  window ``P = [t-b, t-a] ∩ [0, t]`` of what has happened (an omitted interval is
+  ``[0, ∞)``: back to the start, see :func:`~stl_preflight.stl.ast.past_steps`):
+  ``O[a,b] φ``: ``max_{t' ∈ P} rho(φ, t')``; ``H[a,b] φ``: ``min_{t' ∈ P} rho(φ, t')``;
+  ``φ1 S[a,b] φ2``: ``max_{t' ∈ P} min(rho(φ2, t'), min_{t'' ∈ (t', t]} rho(φ1, t''))``
+  (``φ1`` from just after ``t'``; at ``t' = t`` that minimum is empty, ``+inf``).
+  An empty ``P`` (``t < a``) gives ``O``/``S → -inf`` and ``H → +inf``.
 
 Intervals are inclusive step ranges from :meth:`Interval.to_steps` (``hi=None`` is the
 mission horizon ``horizon_steps``).
@@ -34,15 +41,23 @@ stay at samples. With the hook, negations are pushed through ``! & | F`` first
 (``!F φ = G !φ``, ``!(a & b) = !a | !b``) so that a ``G`` written as ``!F`` is checked
 between samples too; ``!(φ U ψ)`` keeps its ``U`` with the left side at samples, which
 is conservative under the negation (a larger ``min`` becomes a smaller ``-min``).
+The past operators follow the same rules: ``H`` like ``G`` (its body also over the step
+intervals ``[t-b, t-a-1]`` of its window), ``O`` like ``F`` (at samples), the left side
+of ``S`` over the step intervals of ``(t', t]`` (for a continuous path the infimum over
+the half-open interval equals the minimum over its closure), its right side at samples;
+``!O = H!``, ``!H = O!``, ``!(φ S ψ)`` keeps its ``S`` (conservative, like ``U``).
 
 Complexity: sliding min/max windows use the van Herk / Gil-Werman filter (O(N) per
 operator, vectorised); ``U[a,b]`` is a recursion over the ``b - a + 1`` window offsets,
-each step vectorised over all ``t`` (O(N·(b-a+1))).
+each step vectorised over all ``t`` (O(N·(b-a+1))). Past windows reuse the same
+filters on the time-reversed signal; ``S[a,b]`` is a recursion over the ``b + 1``
+look-back offsets (O(N·min(b+1, N))).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -54,21 +69,33 @@ from stl_preflight.stl.ast import (
     BoolConst,
     Eventually,
     Formula,
+    Historically,
     Interval,
     Not,
+    Once,
     Or,
     Predicate,
     Ref,
+    Since,
     TimeUnit,
     Until,
     is_temporal_free,
+    past_steps,
     unref,
 )
 from stl_preflight.stl.evaluate import predicate_margin
 
 Array = NDArray[np.float64]
 
-__all__ = ["formula_horizon", "robustness", "robustness_at", "window_max", "window_min"]
+__all__ = [
+    "formula_horizon",
+    "past_max",
+    "past_min",
+    "robustness",
+    "robustness_at",
+    "window_max",
+    "window_min",
+]
 
 
 # --------------------------------------------------------------------------- windows
@@ -110,6 +137,22 @@ def window_min(x: Array, a: int, b: int) -> Array:
 def window_max(x: Array, a: int, b: int) -> Array:
     """``out[t] = max_{t' ∈ [t+a, t+b] ∩ [0, N-1]} x[t']``; ``-inf`` where that is empty."""
     return -window_min(-x, a, b)
+
+
+def past_min(x: Array, a: int, b: int | None) -> Array:
+    """``out[t] = min_{t' ∈ [t-b, t-a] ∩ [0, N-1]} x[t']`` (``b`` None: ``[0, t-a]``); ``+inf`` where empty.
+
+    The future window on the reversed signal: ``t ↦ N-1-t`` turns ``[t-b, t-a]`` into
+    ``[u+a, u+b]`` with ``u = N-1-t``, and the clip at 0 into the clip at ``N-1``.
+    """
+    n = x.shape[0]
+    hi = n - 1 if b is None else b
+    return window_min(x[::-1], a, hi)[::-1].copy()
+
+
+def past_max(x: Array, a: int, b: int | None) -> Array:
+    """``out[t] = max_{t' ∈ [t-b, t-a] ∩ [0, N-1]} x[t']``; ``-inf`` where that is empty."""
+    return -past_min(-x, a, b)
 
 
 # --------------------------------------------------------------------------- expressions
@@ -190,9 +233,9 @@ class _Evaluator:
                 return self.rho_not(f.arg)
             return -self.rho(f.arg)
         if isinstance(f, And):
-            return np.minimum.reduce([self.rho(g) for g in f.args])
+            return cast("Array", np.minimum.reduce([self.rho(g) for g in f.args]))
         if isinstance(f, Or):
-            return np.maximum.reduce([self.rho(g) for g in f.args])
+            return cast("Array", np.maximum.reduce([self.rho(g) for g in f.args]))
         if isinstance(f, Always):
             a, b = self.steps(f.interval)
             out = window_min(self.rho(f.arg), a, b)
@@ -206,7 +249,23 @@ class _Evaluator:
         if isinstance(f, Until):
             a, b = self.steps(f.interval)
             return self._until(self.rho(f.left), self.rho(f.right), a, b, self.gaps(f.left))
+        if isinstance(f, Once):
+            a, hi = self.past(f.interval)
+            return past_max(self.rho(f.arg), a, hi)
+        if isinstance(f, Historically):
+            a, hi = self.past(f.interval)
+            out = past_min(self.rho(f.arg), a, hi)
+            gaps = self.gaps(f.arg)
+            if gaps is not None:  # the step intervals [t-b, t-a-1]: gaps[t-j], j = a+1..b
+                np.minimum(out, past_min(gaps, a + 1, hi), out=out)
+            return out
+        if isinstance(f, Since):
+            a, hi = self.past(f.interval)
+            return self._since(self.rho(f.left), self.rho(f.right), a, hi, self.gaps(f.left))
         raise TypeError(f"not an STL formula node: {f!r}")
+
+    def past(self, interval: Interval) -> tuple[int, int | None]:
+        return past_steps(interval, self.time_unit, self.time_step_s, self.horizon_steps)
 
     def rho_not(self, g: Formula) -> Array:
         """``rho(!g)`` with the negation pushed inwards (continuous mode; see the module docstring)."""
@@ -225,7 +284,11 @@ class _Evaluator:
             out = self.rho(Always(inner.interval, Not(inner.arg)))
         elif isinstance(inner, Always):
             out = self.rho(Eventually(inner.interval, Not(inner.arg)))
-        else:  # predicates, constants, and U (left side at samples: conservative)
+        elif isinstance(inner, Once):
+            out = self.rho(Historically(inner.interval, Not(inner.arg)))
+        elif isinstance(inner, Historically):
+            out = self.rho(Once(inner.interval, Not(inner.arg)))
+        else:  # predicates, constants, U and S (left side at samples: conservative)
             out = -self.rho(inner)
         self.neg_memo[id(g)] = (g, out)
         return out
@@ -241,6 +304,28 @@ class _Evaluator:
         out[: self.n - 1] = self.between(body)
         self.between_memo[id(body)] = (body, out)
         return out
+
+    def _since(self, r1: Array, r2: Array, a: int, b: int | None, gaps: Array | None) -> Array:
+        """``max_{j=a..b, j<=t} min(r2[t-j], m_j[t])`` with ``m_j[t] = min r1[t-j+1 .. t]``.
+
+        ``m_0 = +inf`` (nothing after ``t' = t``) and ``m_{j+1} = min(m_j, r1[t-j])``;
+        ``gaps`` (continuous mode): ``m_j`` also takes the step intervals ``t-j .. t-1``,
+        i.e. ``m_{j+1} = min(m_j, r1[t-j], gaps[t-j-1])``. Offsets ``j > t`` reach before
+        the start and are never candidates (``best`` stays ``-inf`` there).
+        """
+        n = self.n
+        last = n - 1 if b is None else min(b, n - 1)
+        best = np.full(n, -np.inf)
+        if a > last:
+            return best
+        running = np.full(n, np.inf)  # m_j[t], for t >= j
+        for j in range(last + 1):
+            if j >= a:
+                np.maximum(best[j:], np.minimum(running[j:], r2[: n - j]), out=best[j:])
+            np.minimum(running[j:], r1[: n - j], out=running[j:])
+            if gaps is not None and j + 1 < n:
+                np.minimum(running[j + 1 :], gaps[: n - j - 1], out=running[j + 1 :])
+        return best
 
     def _until(self, r1: Array, r2: Array, a: int, b: int, gaps: Array | None = None) -> Array:
         """``max_{k=a..b} min(r2[t+k], m_k[t])`` with ``m_k[t] = min r1[t..t+k]``.
@@ -269,7 +354,7 @@ class _Evaluator:
             if gaps is not None:
                 np.minimum(running, gap_ext[k - 1 : k - 1 + n], out=running)
             np.maximum(best, np.minimum(running, r2_ext[k : k + n]), out=best)
-        return best
+        return cast("Array", best)
 
 
 def _signals(signals: Mapping[str, object]) -> tuple[dict[str, Array], int]:
@@ -375,6 +460,8 @@ def formula_horizon(
 
     ``hrz(state formula) = 0``; ``hrz(G[a,b]φ) = hrz(F[a,b]φ) = b + hrz(φ)``;
     ``hrz(φ1 U[a,b] φ2) = b + max(hrz(φ1), hrz(φ2))``; boolean operators take the max.
+    Past operators look back only: ``hrz(O φ) = hrz(H φ) = hrz(φ)``,
+    ``hrz(φ1 S φ2) = max(hrz(φ1), hrz(φ2))``.
     A trajectory of ``formula_horizon(f) + 1`` samples evaluates ``f`` at ``t = 0`` exactly.
     """
 
@@ -393,6 +480,10 @@ def formula_horizon(
         if isinstance(g, Until):
             _, b = g.interval.to_steps(time_unit, time_step_s, horizon_steps)
             return max(b, 0) + max(hrz(g.left), hrz(g.right))
+        if isinstance(g, (Once, Historically)):
+            return hrz(g.arg)
+        if isinstance(g, Since):
+            return max(hrz(g.left), hrz(g.right))
         raise TypeError(f"not an STL formula node: {g!r}")
 
     return hrz(f)

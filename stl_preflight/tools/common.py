@@ -9,6 +9,11 @@ front end publishes the same JSON schema with the same descriptions:
 * ``MissionRef`` a bundled mission's name, a path to a .yaml/.json file, or the mission
   object inline;
 * ``Level``      the decomposition level 0, 1 or 2.
+
+``prepare(spec, mission, level, settings=…)`` is the one way a tool turns its raw
+arguments into typed objects (the level checked, the mission loaded, the spec parsed
+against it within the input limits, the decomposition): inner layers take the
+``Mission``, the ``Spec`` and the ``Decomposition`` it returns.
 """
 
 from __future__ import annotations
@@ -17,14 +22,17 @@ import hashlib
 import re
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any, NamedTuple
 
 from pydantic import Field
 
 from stl_preflight.config import Settings
 from stl_preflight.errors import PreflightError
-from stl_preflight.stl.parser import spec_object
-from stl_preflight.store import Store
+
+if TYPE_CHECKING:
+    from stl_preflight.mission.model import Mission
+    from stl_preflight.stl.ast import Spec
+    from stl_preflight.stl.decompose import Decomposition
 
 SpecInput = Annotated[
     dict[str, Any] | str,
@@ -77,14 +85,38 @@ def check_level(level: int) -> int:
     return int(level)
 
 
-def spec_mapping(spec: Mapping[str, Any] | str) -> dict[str, Any]:
-    """The spec as a dict (see :func:`stl_preflight.stl.parser.spec_object`)."""
-    return spec_object(spec)
+class Prepared(NamedTuple):
+    """A tool's arguments as typed objects (see :func:`prepare`)."""
+
+    mission: Mission
+    spec: Spec
+    decomposition: Decomposition
 
 
-def open_store(settings: Settings) -> Store:
-    """The settings' SQLite store (the file and its folder are created on first use)."""
-    return Store(settings.db_path)
+def prepare(
+    spec: Mapping[str, Any] | str | Spec,
+    mission: str | Mapping[str, Any] | Mission,
+    level: int,
+    *,
+    settings: Settings,
+) -> Prepared:
+    """Check ``level``, load ``mission`` (from the settings' missions folders), parse
+    ``spec`` against its map within ``settings.limits``, and decompose it (the level-2
+    split by set size on the map; intervals stay in the spec's units).
+
+    Raises ``PreflightError`` (bad level), ``MissionError``, ``SpecError`` or
+    ``SpecBudgetError``, each with its fix.
+    """
+    from stl_preflight.mission.geometry import set_size
+    from stl_preflight.mission.loader import load_mission
+    from stl_preflight.mission.resolve import parse_for_mission
+    from stl_preflight.stl.decompose import decompose
+
+    level = check_level(level)
+    m = load_mission(mission, settings=settings)
+    parsed = parse_for_mission(spec, m, limits=settings.limits)
+    dec = decompose(parsed, level, set_size=lambda f: set_size(f, m))
+    return Prepared(m, parsed, dec)
 
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.-]+")

@@ -19,17 +19,15 @@ from __future__ import annotations
 
 from collections import Counter
 from collections.abc import Mapping
-from typing import Any, Literal
+from typing import Any
 
 from pydantic import BaseModel, Field
 
 from stl_preflight.config import Settings
 from stl_preflight.mission.model import Mission
-from stl_preflight.tools.common import check_level, spec_mapping
-
-Rule = Literal["conjunct", "split_always", "split_until", "split_eventually"]
-
-EXACT_RULES: frozenset[str] = frozenset({"conjunct", "split_always"})
+from stl_preflight.stl.decompose import Rule
+from stl_preflight.stl.parser import spec_object
+from stl_preflight.tools.common import check_level, prepare
 
 RULE_NOTES: dict[str, str] = {
     "conjunct": "conjunct: a top-level conjunct of the original, unchanged (exact).",
@@ -62,6 +60,11 @@ class SubformulaInfo(BaseModel):
     )
     origin: int = Field(
         description="index (0-based) of the top-level conjunct of the original it comes from"
+    )
+    past_time: bool = Field(
+        False,
+        description="true if it uses a past-time operator (O, H, S): check_feasibility decides "
+        "it through the joint planner check, not reachability",
     )
 
 
@@ -145,24 +148,14 @@ def decompose_stl(
 
     settings = settings if settings is not None else Settings()
     level = check_level(level)
-    data = spec_mapping(spec)
+    data = spec_object(spec)
     diagnostics: list[DiagnosticInfo] = []
     mission_name: str | None = None
     if mission is not None:
-        from stl_preflight.mission.geometry import set_size
         from stl_preflight.mission.lint import lint
-        from stl_preflight.mission.loader import load_mission
-        from stl_preflight.mission.resolve import parse_for_mission
 
-        m = load_mission(mission, settings=settings)
+        m, parsed, decomposition = prepare(data, mission, level, settings=settings)
         mission_name = m.name
-        parsed = parse_for_mission(data, m, limits=settings.limits)
-        decomposition = decompose(
-            parsed,
-            level,
-            horizon_steps=m.horizon_steps,
-            set_size=lambda f: set_size(f, m),
-        )
         diagnostics = [_diagnostic(d) for d in lint(parsed, m)]
     else:
         from stl_preflight.stl.parser import parse_spec
@@ -179,6 +172,7 @@ def decompose_stl(
             exact=s.exact,
             parent_text=s.parent_text,
             origin=s.origin,
+            past_time=s.past_time,
         )
         for s in decomposition.subformulas
     ]

@@ -28,15 +28,16 @@ work while the vehicle is in the air. The flight runs on a worker thread either 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from typing import Any
 
 from stl_preflight.config import Settings
 from stl_preflight.errors import VehicleError
+from stl_preflight.progress import ProgressFn
 from stl_preflight.store import Store
 from stl_preflight.vehicle import approval as approvals
 from stl_preflight.vehicle.base import FlightPlan
-from stl_preflight.vehicle.flights import MANAGER, interrupt_if_orphaned
+from stl_preflight.vehicle.flights import MANAGER, Flight, interrupt_if_orphaned
 from stl_preflight.vehicle.gates import (
     check_backend,
     check_geofence,
@@ -55,9 +56,8 @@ __all__ = [
     "check_flight_gates",
     "execute_on_drone",
     "flight_status",
+    "follow_flight",
 ]
-
-ProgressFn = Callable[[float, float | None, str], None]
 
 
 def _offline_gates(
@@ -67,7 +67,8 @@ def _offline_gates(
     if backend != "sim":
         parse_vehicle_uri(backend, uri)  # allow-listed before any library or lock sees it
     plan = load_plan(plan_id, store)
-    passed = [f"plan {plan_id} exists and was verified (robustness {plan.robustness})"]
+    rho = "" if plan.robustness is None else f" (robustness {plan.robustness:.4g})"
+    passed = [f"plan {plan_id} exists and was verified{rho}"]
     check_geofence(plan)
     passed.append("plan inside the geofence (workspace and altitude band)")
     check_speeds(plan, backend)
@@ -148,21 +149,45 @@ def execute_on_drone(
     MANAGER.start(flight)
     if not wait:
         return flight.live_report()
-    deadline = time.monotonic() + settings.flight_wait_max_s
-    total = plan.duration_s
+    return _wait_for_landing(flight, plan.duration_s, settings.flight_wait_max_s, progress)
+
+
+def _wait_for_landing(
+    flight: Flight, total: float, max_s: float, progress: ProgressFn | None
+) -> FlightReport:
+    """The flight's report once landed, with progress; after ``max_s`` an in_progress one."""
+    deadline = time.monotonic() + max_s
     while not flight.done.wait(0.1):
         if progress is not None:
             progress(flight.progress * total, total, flight.message)
         if time.monotonic() > deadline:
             report = flight.live_report()
             report.message += (
-                f" (still flying after {settings.flight_wait_max_s:g} s; follow it with "
+                f" (still flying after {max_s:g} s; follow it with "
                 f"flight_status('{flight.flight_id}'), stop it with abort_flight)"
             )
             return report
     if progress is not None:
         progress(total, total, flight.message)
     return flight.live_report()
+
+
+def follow_flight(
+    flight_id: str,
+    max_s: float,
+    *,
+    settings: Settings,
+    store: Store,
+    progress: ProgressFn | None = None,
+) -> FlightReport:
+    """What ``execute_on_drone(wait=True)`` waits for, for a flight already started by
+    ``wait=False`` (the Tasks extension's flight task): the report once landed, with
+    progress, or an in_progress one after ``max_s``. A flight this process does not fly:
+    its stored report (``flight_status``)."""
+    flight = MANAGER.get(flight_id)
+    if flight is None:
+        return _stored_report(flight_id, store)
+    return _wait_for_landing(flight, flight.plan.duration_s, max_s, progress)
 
 
 def _stored_report(flight_id: str, store: Store) -> FlightReport:

@@ -16,6 +16,17 @@ saying ``infeasible`` (a conservative rewrite can lose plans). Statuses:
   infeasible; ``timeout``: no plan found within ``time_limit_s``;
 * ``error``: the solver failed, or its plan was rejected by the monitor (a bug: reported,
   never stored).
+
+Speed (a conversation waits for the answer): the default asks for a *good* plan, not a
+proven optimum. The solver finds a first plan, or starts from a stored plan of the same
+spec on the same mission (``check_feasibility``'s joint witness, or an earlier
+``plan_mission``: :func:`.plan.planner.plan_key`, :mod:`.plan.warmstart`), then improves
+it for at most ``Settings.plan_improve_s`` seconds. ``optimal=True`` improves until the
+optimum is proven (within ``Settings.plan_mip_gap``) or ``time_limit_s`` runs out. When a
+budget or the limit stopped the solver, the headline says which, with the gap.
+
+Just past 500 lines: the tool's result models (the outputSchema) sit beside the one
+function that fills them, so a field and the line that sets it are read together.
 """
 
 from __future__ import annotations
@@ -31,9 +42,11 @@ from stl_preflight.config import Settings
 from stl_preflight.mission.loader import load_mission
 from stl_preflight.mission.model import Mission
 from stl_preflight.mission.resolve import parse_for_mission
+from stl_preflight.mission.wind import is_calm, plan_margin, planning_mission
 from stl_preflight.plan.budget import BuildTimeout
 from stl_preflight.plan.planner import (
     Attempt,
+    plan_key,
     plan_pieces,
     plan_record,
     planning_steps,
@@ -42,12 +55,14 @@ from stl_preflight.plan.planner import (
     waypoints,
 )
 from stl_preflight.plan.problem import OBJECTIVES
-from stl_preflight.plan.solve import ProgressFn
+from stl_preflight.plan.wind import reserve_note
+from stl_preflight.progress import ProgressFn
 from stl_preflight.stl.ast import Spec
 from stl_preflight.stl.decompose import decompose
+from stl_preflight.stl.parser import spec_object
 from stl_preflight.stl.printer import to_spec_dict
-from stl_preflight.store import Store
-from stl_preflight.tools.common import check_level, open_store, picture_path, spec_mapping
+from stl_preflight.store import RecordIntegrityError, Store
+from stl_preflight.tools.common import check_level, picture_path
 
 PlanStatus = Literal["planned", "infeasible", "no_plan", "timeout", "error"]
 
@@ -140,7 +155,7 @@ def _as_spec(spec: Spec | Mapping[str, Any] | str, mission: Mission) -> tuple[Sp
     if isinstance(spec, Spec):
         raw = to_spec_dict(spec.formula, spec.predicate_dict(), time_unit=spec.time_unit)
         return spec, dict(raw)
-    raw = spec_mapping(spec)
+    raw = spec_object(spec)
     return parse_for_mission(raw, mission), raw
 
 
@@ -154,7 +169,7 @@ def plan_mission(
     mission: Mission | Mapping[str, Any] | str | Path,
     level: int = 1,
     objective: str = "min_effort",
-    time_limit_s: float = 30.0,
+    time_limit_s: float | None = None,
     solver: str = "auto",
     *,
     settings: Settings | None = None,
@@ -163,13 +178,19 @@ def plan_mission(
     compare_original: bool = False,
     substeps: int = 1,
     pictures: bool = True,
+    optimal: bool = False,
 ) -> PlanResult:
     """Plan, verify on the original spec, store (see the module docstring).
 
-    ``substeps``: planning steps per mission step (a finer planning grid: waypoints every
-    ``time_step_s / substeps`` seconds; the STL is still evaluated at mission steps).
+    ``time_limit_s``: default ``settings.plan_time_limit_s``. ``substeps``: planning steps
+    per mission step (a finer planning grid: waypoints every ``time_step_s / substeps``
+    seconds; the STL is still evaluated at mission steps). ``optimal``: prove the optimum
+    (up to the time limit) instead of improving the first plan for ``plan_improve_s``.
     """
     settings = settings or Settings()
+    if time_limit_s is None:
+        time_limit_s = settings.plan_time_limit_s
+    store = store or Store(settings.db_path)
     t_start = time.perf_counter()
     level = check_level(level)
     if objective not in OBJECTIVES:
@@ -190,7 +211,12 @@ def plan_mission(
     pieces = [(s.id, s.formula) for s in dec.subformulas]
     original = parsed.formula
     steps = planning_steps(m)
-    margin = float(settings.min_robustness_margin)
+    # wind: plan with the reserve and the margins of mission.wind; verified and stored with m
+    plan_m = planning_mission(m)
+    margin = plan_margin(m.vehicle, settings.min_robustness_margin)
+    # the stored plans (check_feasibility's joint witness, earlier plans) of the same problem
+    key = plan_key(parsed, plan_m, margin=margin, substeps=substeps)
+    stored = _stored_plans(store, key)
     common: dict[str, Any] = dict(
         check=original,
         time_unit=parsed.time_unit,
@@ -203,6 +229,7 @@ def plan_mission(
         threads=settings.solver_threads,
         progress=progress,
         max_variables=settings.max_plan_variables,
+        improve_s=None if optimal else settings.plan_improve_s,
     )
     info = DecompositionInfo(
         level=level,
@@ -213,7 +240,9 @@ def plan_mission(
         ],
     )
     try:
-        attempt = plan_pieces(pieces, m, time_limit_s=time_limit_s, **common)
+        attempt = plan_pieces(
+            pieces, plan_m, time_limit_s=time_limit_s, start_from=[w for _, w in stored], **common
+        )
     except BuildTimeout as e:
         return _build_timeout(e, m, objective, margin, steps, substeps, info, t_start)
     planned_on: Literal["decomposed", "original"] = "decomposed"
@@ -225,7 +254,9 @@ def plan_mission(
         )
         if remaining > 0.1:
             try:
-                attempt = plan_pieces([("original", original)], m, time_limit_s=remaining, **common)
+                attempt = plan_pieces(
+                    [("original", original)], plan_m, time_limit_s=remaining, **common
+                )
                 planned_on = "original"
             except BuildTimeout:
                 notes.append("the original spec's model could not be built in the time left")
@@ -235,7 +266,9 @@ def plan_mission(
     other: Attempt | None = None
     if compare_original and planned_on == "decomposed":
         try:
-            other = plan_pieces([("original", original)], m, time_limit_s=time_limit_s, **common)
+            other = plan_pieces(
+                [("original", original)], plan_m, time_limit_s=time_limit_s, **common
+            )
         except BuildTimeout:
             notes.append("compare_original: the original spec's model could not be built in time")
     if other is not None:
@@ -260,6 +293,8 @@ def plan_mission(
         comparison=comparison,
     )
     notes.extend(attempt.report.notes)
+    if not is_calm(m.vehicle):
+        notes.append(reserve_note(m, settings.min_robustness_margin))
     notes.extend(prob.notes)
     x = attempt.x
     if x is None:
@@ -275,7 +310,7 @@ def plan_mission(
             try:
                 proof = relaxed_status(
                     planned,
-                    m,
+                    plan_m,
                     time_unit=parsed.time_unit,
                     margin=margin,
                     steps=steps,
@@ -336,16 +371,21 @@ def plan_mission(
             notes=notes,
             **base,
         )
-    store = store or open_store(settings)
-    record = plan_record(raw, m, attempt, level=level, objective=objective, steps=steps)
-    plan_id = store.put("plan", record)
+    record = plan_record(raw, m, attempt, level=level, objective=objective, steps=steps, key=key)
+    plan_id = store.put("plan", record.model_dump())
     pics: list[str] = []
     if pictures:
         pics = _pictures(settings, plan_id, m, attempt, other)
+    if attempt.started_from is not None and planned_on == "decomposed":
+        notes.insert(
+            0, f"started from the stored plan {stored[attempt.started_from][0]} of this spec"
+        )
     rho = attempt.robustness if attempt.robustness is not None else float("nan")
     message = (
         f"planned and verified: robustness {rho:.3g} on the original spec (margin {margin:g}), "
-        f"{len(wps)} waypoints every {prob.dynamics.dt_s:g} s; fly it with execute_on_drone(plan_id={plan_id!r})"
+        f"{len(wps)} waypoints every {prob.dynamics.dt_s:g} s"
+        f"{_stopped_clause(attempt, settings, time_limit_s)}; fly it with "
+        f"execute_on_drone(plan_id={plan_id!r})"
     )
     return PlanResult(
         status="planned",
@@ -358,6 +398,47 @@ def plan_mission(
         notes=notes,
         pictures=pics,
         **base,
+    )
+
+
+#: stored plans tried as the first plan (newest first); each costs one completion solve
+MAX_STORED_STARTS = 3
+
+
+def _stored_plans(store: Store, key: str) -> list[tuple[str, list[dict[str, Any]]]]:
+    """``(plan_id, waypoints)`` of the newest verified stored plans under ``key``.
+
+    A record that fails its signature (:class:`stl_preflight.store.RecordIntegrityError`)
+    is skipped: it is not trusted, so it is not even a starting point.
+    """
+    out: list[tuple[str, list[dict[str, Any]]]] = []
+    for plan_id in reversed(store.ids_where("plan", "key", key)):
+        try:
+            record = store.get("plan", plan_id)
+        except RecordIntegrityError:
+            continue
+        if record.get("verified") is True and isinstance(record.get("waypoints"), list):
+            out.append((plan_id, record["waypoints"]))
+        if len(out) >= MAX_STORED_STARTS:
+            break
+    return out
+
+
+def _stopped_clause(attempt: Attempt, settings: Settings, time_limit_s: float) -> str:
+    """The headline's word on a solve that a budget cut short (empty when none did)."""
+    rep = attempt.report
+    if rep.outcome.status != "feasible" or not rep.stopped:
+        return ""
+    gap = rep.outcome.gap
+    by = (
+        f"its {settings.plan_improve_s:g} s improvement budget"
+        if rep.stopped == "improve_budget"
+        else f"the {time_limit_s:g} s time limit"
+    )
+    at = f" at a {100 * gap:.0f} % gap to the best bound" if gap is not None else ""
+    return (
+        f" (not proven optimal: {by} stopped the solver{at}; optimal=true asks for a proven "
+        "optimum)"
     )
 
 

@@ -31,6 +31,7 @@ from dataclasses import asdict, dataclass, field
 from typing import Any, Protocol
 
 from stl_preflight import jsonsafe
+from stl_preflight.contracts.plan_record import PlanRecord
 from stl_preflight.errors import VehicleError
 from stl_preflight.mission.model import Mission
 from stl_preflight.stl.continuous import Trajectory
@@ -107,10 +108,6 @@ class TelemetrySample:
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
 
-    @classmethod
-    def from_dict(cls, d: Mapping[str, Any]) -> TelemetrySample:
-        return cls(**{k: d[k] for k in cls.__dataclass_fields__ if k in d})
-
 
 @dataclass(frozen=True)
 class LinkInfo:
@@ -182,14 +179,19 @@ class FlightPlan:
     meta: Mapping[str, Any] = field(default_factory=dict)
 
     @classmethod
-    def from_record(cls, plan_id: str, record: Mapping[str, Any]) -> FlightPlan:
-        """Build from a ``plan`` record (fields documented in ``store.py``), strictly.
+    def from_record(cls, plan_id: str, record: Mapping[str, Any] | PlanRecord) -> FlightPlan:
+        """Build from a ``plan`` record (its fields: :class:`stl_preflight.contracts.PlanRecord`),
+        strictly.
 
         The record is data from disk, not a promise: every number must be a finite JSON
         number (not a string, not a boolean, not NaN), waypoint times must strictly
         increase, ``verified`` must be the JSON ``true`` itself (``"false"`` is not true),
-        and the mission is validated again. Anything else is a ``VehicleError``.
+        and the mission is validated again. Anything else is a ``VehicleError``. These checks
+        are stricter than ``PlanRecord``'s validation (which coerces ``"0.5"`` and
+        ``"false"``), so the raw mapping is read here; a ``PlanRecord`` is read as its dump.
         """
+        if isinstance(record, PlanRecord):
+            record = record.model_dump()
 
         def refuse(what: str) -> VehicleError:
             return VehicleError(

@@ -29,6 +29,10 @@ time). At start-up (``mark_interrupted``, called by the server) and whenever
 owns, the flight becomes ``interrupted``: the report says when the last telemetry was
 stored, where the vehicle was, and what its own failsafe is expected to do
 (``FAILSAFE``), since nothing on this host commands it any more.
+
+One module past 500 lines on purpose: a flight's life (locks, the worker that flies it,
+its record, interruption and abort) is one state machine over one store record; its
+states and transitions are easier to check side by side than across files.
 """
 
 from __future__ import annotations
@@ -36,7 +40,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -58,7 +62,6 @@ from stl_preflight.vehicle.watchdog import Watchdog
 log = logging.getLogger(__name__)
 POLL_S = 0.02
 SAVE_EVERY_S = 1.0  # the flight record follows the live report this often (wall s)
-ProgressFn = Callable[[float, float | None, str], None]
 FAILSAFE = {
     "sim": "nothing: the built-in simulator ran inside the server process and stopped with it",
     "mavlink": "the autopilot no longer receives setpoints or ground-station heartbeats: PX4 "
@@ -486,16 +489,18 @@ def _finish(f: Flight, status: FlightStatus) -> None:
     pictures: list[str] = []
     robustness = None
     complete = False
+    satisfied: bool | None = None
     violations = []
     summary = TelemetrySummary(samples=len(f.samples))
     if f.t0 is not None:
         try:
             result = check_flight(f.plan, f.samples, f.t0)
-            robustness, complete, violations, summary = (
+            robustness, complete, violations, summary, satisfied = (
                 result.robustness,
                 result.complete,
                 list(result.violations),
                 result.summary,
+                result.satisfied,
             )
             path = f.settings.pictures_dir / f"{f.flight_id}-flown.png"
             pictures.append(
@@ -513,7 +518,6 @@ def _finish(f: Flight, status: FlightStatus) -> None:
             f.event(f"post-flight check failed: {exc}")
     if status == "completed" and f.progress < 0.999:
         status = "aborted"
-    satisfied = None if robustness is None else bool(robustness >= 0 and complete)
     verdict = (
         ""
         if robustness is None

@@ -33,6 +33,9 @@ programs and opens files named by its argument, is never called. Sequence:
 
 pymavlink selects MAVLink 2 through the ``MAVLINK20`` environment variable, read when the
 dialect loads; this module sets it (``setdefault``) before importing pymavlink.
+
+One module past 500 lines on purpose: it is one backend class over one protocol session
+(connect, preflight, arm, offboard stream, land, disarm), the shape of the other backends.
 """
 
 from __future__ import annotations

@@ -53,6 +53,14 @@ class TelemetrySummary(BaseModel):
     )
     final_position: list[float] | None = None
     min_battery_fraction: float | None = None
+    max_horizontal_error_m: JsonFloat | None = Field(
+        default=None, description="max horizontal distance flown↔planned over the path's samples"
+    )
+    suggested_tracking_error_m: JsonFloat | None = Field(
+        default=None,
+        description="the vehicle.tracking_error_m this flight justifies (postflight.suggest_tracking_error)",
+    )
+    calibration: str = Field(default="", description="the suggestion in words")
 
 
 class Violation(BaseModel):

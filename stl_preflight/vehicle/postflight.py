@@ -18,7 +18,9 @@
    the flight broke are reported as ``map:<region>`` / ``map:workspace`` (the planner
    keeps to them whatever the spec says).
 4. **Tracking error**: ``max ‖p_flown(t) − p_plan(t)‖`` over the telemetry samples of the
-   path, against the plan's continuous reference (``FlightPlan.reference``).
+   path, against the plan's continuous reference (``FlightPlan.reference``), and the
+   calibration (:func:`suggest_tracking_error`): the ``vehicle.tracking_error_m`` that
+   makes the next plan's margin cover what this flight strayed.
 5. **Picture**: planned (dashed, the continuous reference curve) vs flown over the map.
 """
 
@@ -49,6 +51,24 @@ class PostflightResult:
     summary: TelemetrySummary
     signals: dict[str, np.ndarray] = field(repr=False)  # the flown path's samples, "t" included
     notes: tuple[str, ...] = ()
+
+    @property
+    def satisfied(self) -> bool | None:
+        """The flight did what the plan promised: the whole spec's robustness on the flown
+        path is ``>= 0`` (within ``ACCEPT_TOL``, the tolerance the planner and the gates
+        accept a plan with), the trajectory covers the spec's horizon, and no map
+        constraint (workspace, active obstacles) was broken. ``None``: no telemetry.
+
+        A violated *piece* of a conservative decomposition alone does not make it False
+        (the pieces are stronger than the spec); a map violation does: the map is part of
+        every mission, whatever the spec says.
+        """
+        from stl_preflight.mission.pathcheck import ACCEPT_TOL
+
+        if self.robustness is None:
+            return None
+        on_map = not any(v.id.startswith("map:") for v in self.violations)
+        return bool(self.robustness >= -ACCEPT_TOL and self.complete and on_map)
 
 
 def flown_path(
@@ -135,7 +155,7 @@ def check_flight(
 ) -> PostflightResult:
     """Steps 1-4 of the module docstring."""
     from stl_preflight.mission.geometry import set_size
-    from stl_preflight.mission.pathcheck import check_path, map_constraints
+    from stl_preflight.mission.pathcheck import ACCEPT_TOL, check_path, map_constraints
     from stl_preflight.mission.resolve import parse_for_mission
     from stl_preflight.stl.decompose import decompose
     from stl_preflight.stl.robustness import formula_horizon
@@ -156,12 +176,12 @@ def check_flight(
     complete = traj.last_step >= min(need, m.horizon_steps)
     violations: list[Violation] = []
     level = plan.level if plan.level in (0, 1, 2) else 1
-    dec = decompose(spec, level, horizon_steps=m.horizon_steps, set_size=lambda f: set_size(f, m))
+    dec = decompose(spec, level, set_size=lambda f: set_size(f, m))
     for sub in dec.subformulas:
         r = path_robustness(
             sub.formula, traj, time_unit=spec.time_unit, horizon_steps=m.horizon_steps
         ).value
-        if r < 0:
+        if r < -ACCEPT_TOL:  # rounding (a path along a boundary) is not a violation
             t, window, note = _when(sub.formula, traj, spec.time_unit, dt, m.horizon_steps)
             violations.append(
                 Violation(
@@ -175,10 +195,12 @@ def check_flight(
             )
     flown = traj.held_to_next_step()
     for name, f in map_constraints(m, flown.last_step):
-        if result.map_values.get(name, 0.0) >= 0 or any(v.id == f"map:{name}" for v in violations):
+        if result.map_values.get(name, 0.0) >= -ACCEPT_TOL or any(
+            v.id == f"map:{name}" for v in violations
+        ):
             continue
         value = path_robustness(f, flown, time_unit="step").value
-        if value >= 0 or not isinstance(f, Always):
+        if value >= -ACCEPT_TOL or not isinstance(f, Always):
             continue
         a, b = f.interval.to_steps("step", dt, flown.last_step)
         k = first_failure(f.arg, flown, a, b)
@@ -200,14 +222,48 @@ def check_flight(
     return PostflightResult(result.robustness, complete, tuple(violations), summary, signals)
 
 
+def suggest_tracking_error(plan: FlightPlan, horizontal_error_m: float) -> tuple[float, str]:
+    """The ``tracking_error_m`` this flight justifies, and why.
+
+    A plan keeps ``min_robustness_margin + tracking_error_m + push_m`` from every boundary
+    (``mission.wind``), where ``push_m`` is the bound on what the declared disturbance can
+    push the vehicle. The flight strayed ``e`` (horizontally, over its samples); the next
+    check is honest about it when ``tracking_error_m + push_m >= e``, so the suggestion is
+    ``e - push_m`` rounded up to the centimetre (0 when the wind bound covers it). It is
+    what one flight saw, not a bound: fly a few in the conditions to expect.
+    """
+    from stl_preflight.mission.wind import push_m
+
+    veh = plan.mission.vehicle
+    push = push_m(veh)
+    need = max(0.0, horizontal_error_m - push)
+    suggested = math.ceil(need * 100.0 - 1e-9) / 100.0
+    declared = veh.tracking_error_m
+    wind = f" (the declared disturbance accounts for up to {push:.3g} m of it)" if push > 0 else ""
+    verdict = (
+        "the declared value covers it"
+        if declared >= suggested
+        else "the declared value is too small: the next check should use the suggestion"
+    )
+    text = (
+        f"the vehicle strayed up to {horizontal_error_m:.3g} m from the plan{wind}: "
+        f"vehicle.tracking_error_m {suggested:g} m would cover it (declared {declared:g} m; {verdict})"
+    )
+    return suggested, text
+
+
 def _summary(plan: FlightPlan, samples: Sequence[TelemetrySample], t0: float) -> TelemetrySummary:
     on_path = [smp for smp in samples if -1e-9 <= smp.vehicle_time_s - t0 <= plan.duration_s + 1e-9]
     err = None
+    flat = None
+    suggested = None
+    calibration = ""
     if on_path:
-        err = max(
-            math.dist((smp.x, smp.y, smp.z), plan.reference(smp.vehicle_time_s - t0)[0])
-            for smp in on_path
-        )
+        refs = [plan.reference(smp.vehicle_time_s - t0)[0] for smp in on_path]
+        err = max(math.dist((s.x, s.y, s.z), r) for s, r in zip(on_path, refs, strict=True))
+        flat = max(math.hypot(s.x - r[0], s.y - r[1]) for s, r in zip(on_path, refs, strict=True))
+        seen = err if plan.mission.vehicle.is_3d else flat  # 2-D missions: the plane's error
+        suggested, calibration = suggest_tracking_error(plan, seen)
     last = samples[-1] if samples else None
     bats = [s.battery_fraction for s in samples if s.battery_fraction is not None]
     return TelemetrySummary(
@@ -216,6 +272,9 @@ def _summary(plan: FlightPlan, samples: Sequence[TelemetrySample], t0: float) ->
         max_tracking_error_m=err,
         final_position=None if last is None else [last.x, last.y, last.z],
         min_battery_fraction=min(bats) if bats else None,
+        max_horizontal_error_m=flat,
+        suggested_tracking_error_m=suggested,
+        calibration=calibration,
     )
 
 

@@ -6,13 +6,21 @@ with the mission's vehicle dynamics, integrated with a fixed step ``dt = 0.01 s`
 
 * double integrator: ``a = sat_A(a_ref + kp (p_ref − p) + kd (v_ref − v)) + d(t)``,
   ``v ← sat_V(v + a dt)``, ``p ← p + v dt`` with ``|a| ≤ max_accel`` (``A``), ``|v| ≤ max_speed``
-  (``V``), ``kp = 4 s⁻²``, ``kd = 4 s⁻¹``. The bounds have the mission's shape
+  (``V``), ``kp = 4 s⁻²``, ``kd = 4 s⁻¹`` (``mission.wind``'s gains). The bounds have the mission's shape
   (``vehicle.speed_limit`` / ``accel_limit``): ``norm`` scales the horizontal vector onto
   the disc, ``per_axis`` clips each component; a wind ``w`` may add ``|w|`` to the speed. Wind ``w`` pushes with ``d = w / τ + n``, ``τ = 1 s``
   (the drag a wind of ``w`` exerts on a vehicle at rest), so a wind stronger than the
   acceleration budget wins.
 * single integrator: ``v = sat_V(v_ref + kp (p_ref − p)) + w + n``, ``p ← p + v dt`` with
   ``kp = 2 s⁻¹``.
+
+**Gusts** (``gust_mps`` > 0): a wind added to ``wind_mps`` that changes every
+``gust_period_s`` seconds of flight to a vector drawn uniformly from the disc of radius
+``gust_mps`` (``numpy.random.default_rng((seed, 1))``): piecewise constant, always within
+the bound. For a double integrator a gust of ``g`` m/s pushes with ``g / τ`` m/s², so
+``gust_mps = D·τ`` (τ = 1 s) flies the mission's ``vehicle.disturbance`` ``D`` in m/s².
+The loop gains are :mod:`stl_preflight.mission.wind`'s, whose error bounds size the plan
+margins.
 
 ``n`` is zero-mean Gaussian noise (``noise_std``) from ``numpy.random.default_rng(seed)``:
 the same plan, disturbance and seed give the same flown trajectory (the reference is
@@ -36,6 +44,7 @@ from typing import Any
 import numpy as np
 
 from stl_preflight.errors import VehicleError
+from stl_preflight.mission.wind import DI_POLE, SI_GAIN
 from stl_preflight.vehicle.base import (
     FlightPlan,
     Geofence,
@@ -49,6 +58,9 @@ DT_S = 0.01
 TELEMETRY_PERIOD_S = 0.05
 CLIMB_MPS = 0.5
 WIND_TAU_S = 1.0
+KP_SI = SI_GAIN  # the tracking gains of mission.wind (its error bounds size the plan margins)
+KP_DI = DI_POLE**2
+KD_DI = 2.0 * DI_POLE
 
 
 @dataclass(frozen=True)
@@ -56,6 +68,8 @@ class Disturbance:
     """Optional disturbance for the simulator (all in the mission frame)."""
 
     wind_mps: tuple[float, float] = (0.0, 0.0)
+    gust_mps: float = 0.0
+    gust_period_s: float = 1.0
     noise_std: float = 0.0
     seed: int = 0
     link_loss_at_s: float | None = None
@@ -83,9 +97,19 @@ class Disturbance:
             raise VehicleError(
                 f"disturbance noise_std must be >= 0, got {noise}", code="bad_disturbance"
             )
+        gust = float(d.get("gust_mps", 0.0))
+        period = float(d.get("gust_period_s", 1.0))
+        if not (math.isfinite(gust) and gust >= 0 and math.isfinite(period) and period > 0):
+            raise VehicleError(
+                f"disturbance gust_mps must be >= 0 and gust_period_s > 0, got {gust!r}, {period!r}",
+                fix="e.g. {'gust_mps': 0.2, 'gust_period_s': 1.0, 'seed': 3}",
+                code="bad_disturbance",
+            )
         at = d.get("link_loss_at_s")
         return cls(
             wind_mps=(wind[0], wind[1]),
+            gust_mps=gust,
+            gust_period_s=period,
             noise_std=noise,
             seed=int(d.get("seed", 0)),
             link_loss_at_s=None if at is None else float(at),
@@ -109,6 +133,9 @@ class SimBackend:
         self.time_scale = float(time_scale) if time_scale > 0 else math.inf
         self.disturbance = disturbance or Disturbance()
         self._rng = np.random.default_rng(self.disturbance.seed)
+        self._gust_rng = np.random.default_rng((self.disturbance.seed, 1))
+        self._gust = (0.0, 0.0)
+        self._gust_until = -math.inf
         self._lock = threading.Lock()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -324,14 +351,15 @@ class SimBackend:
     ) -> None:
         d = self.disturbance
         airborne = self.p[2] > 0.05 or self.phase == "takeoff"
-        wind = [d.wind_mps[i] if airborne else 0.0 for i in (0, 1)]
+        gust = self._gust_now()
+        wind = [d.wind_mps[i] + gust[i] if airborne else 0.0 for i in (0, 1)]
         noise = [
             float(self._rng.normal(0.0, d.noise_std)) if d.noise_std > 0 and airborne else 0.0
             for _ in (0, 1)
         ]
         speed_shape, accel_shape = shapes
         if double:
-            u = [ar[i] + 4.0 * (pr[i] - self.p[i]) + 4.0 * (vr[i] - self.v[i]) for i in (0, 1)]
+            u = [ar[i] + KP_DI * (pr[i] - self.p[i]) + KD_DI * (vr[i] - self.v[i]) for i in (0, 1)]
             u = _saturate(u, amax, accel_shape)
             v = [self.v[i] + (u[i] + wind[i] / WIND_TAU_S + noise[i]) * DT_S for i in (0, 1)]
             # the bound holds for the vehicle's own motion; a wind of |w| may add to it
@@ -341,10 +369,22 @@ class SimBackend:
                 v = [min(max(v[i], -vmax - abs(wind[i])), vmax + abs(wind[i])) for i in (0, 1)]
             self.v[0], self.v[1] = v
         else:
-            u = _saturate([vr[i] + 2.0 * (pr[i] - self.p[i]) for i in (0, 1)], vmax, speed_shape)
+            u = _saturate([vr[i] + KP_SI * (pr[i] - self.p[i]) for i in (0, 1)], vmax, speed_shape)
             self.v[0], self.v[1] = (u[i] + wind[i] + noise[i] for i in (0, 1))
         for i in (0, 1):
             self.p[i] += self.v[i] * DT_S
+
+    def _gust_now(self) -> tuple[float, float]:
+        """The current gust: redrawn in the disc of radius ``gust_mps`` every period."""
+        d = self.disturbance
+        if d.gust_mps <= 0:
+            return (0.0, 0.0)
+        if self.t >= self._gust_until:
+            r = d.gust_mps * math.sqrt(float(self._gust_rng.uniform()))
+            a = float(self._gust_rng.uniform(0.0, 2.0 * math.pi))
+            self._gust = (r * math.cos(a), r * math.sin(a))
+            self._gust_until = self.t + d.gust_period_s
+        return self._gust
 
     def _vertical(self, z_ref: float) -> None:
         vz = min(max(2.0 * (z_ref - self.p[2]), -CLIMB_MPS), CLIMB_MPS)

@@ -24,6 +24,7 @@ INTENDED = {
     ("half-plane", "llm-style"): {"shadowed-region"},
     ("school-bus", "llm-style"): {"shadowed-region"},
 }
+INTENDED |= {(f"{m}-windy", e): c for (m, e), c in INTENDED.items()}  # the same examples
 
 
 @pytest.mark.parametrize(

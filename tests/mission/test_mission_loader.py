@@ -30,7 +30,9 @@ SMALL = {
 
 
 def test_bundled_names_and_package_data() -> None:
-    assert bundled_names() == ["corridor", "half-plane", "school-bus"]
+    assert bundled_names() == [
+        "corridor", "corridor-windy", "half-plane", "half-plane-windy", "school-bus",
+    ]  # fmt: skip
     files = {p.name for p in resources.files("stl_preflight.mission").joinpath("bundled").iterdir()}
     assert {"school-bus.yaml", "corridor.yaml", "half-plane.yaml"} <= files
     assert [m.name for m in bundled_missions()] == bundled_names()

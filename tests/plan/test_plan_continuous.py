@@ -55,7 +55,14 @@ def test_school_bus_max_robustness_plan_is_judged_on_its_curve(
     m = load_mission("school-bus")
     spec = parse_for_mission(SPEC, m)
     attempt = plan_pieces(
-        [("s", spec.formula)], m, check=spec.formula, objective="max_robustness", time_limit_s=20
+        [("s", spec.formula)],
+        m,
+        check=spec.formula,
+        objective="max_robustness",
+        time_limit_s=20,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
     )
     assert attempt.x is not None
     states = attempt.problem.states(attempt.x)

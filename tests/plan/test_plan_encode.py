@@ -79,6 +79,8 @@ def test_reach_goal_plan_satisfies_monitor() -> None:
         margin=0.1,
         solver="highs",
         time_limit_s=30,
+        mip_gap=1e-4,
+        threads=0,
     )
     assert att.verified and att.robustness is not None and att.robustness >= 0.1 - 1e-6
 
@@ -93,6 +95,8 @@ def test_max_robustness_exceeds_margin() -> None:
         margin=0.05,
         solver="highs",
         time_limit_s=30,
+        mip_gap=1e-4,
+        threads=0,
     )
     assert att.verified
     assert att.robustness == pytest.approx(
@@ -111,6 +115,8 @@ def test_earliest_completion_is_the_first_reachable_step() -> None:
         margin=0.05,
         solver="highs",
         time_limit_s=30,
+        mip_gap=1e-4,
+        threads=0,
     )
     assert att.verified and att.x is not None
     xs = att.problem.states(att.x)[:, 0]
@@ -123,16 +129,43 @@ def test_until_and_negated_until() -> None:
     left = p("y", "<=", 2.0)
     right = p("x", ">=", 4.0)
     f = Until(Interval(0, 10), left, right)
-    att = plan_pieces([("s1", f)], mission(), check=f, solver="highs", time_limit_s=30)
+    att = plan_pieces(
+        [("s1", f)],
+        mission(),
+        check=f,
+        solver="highs",
+        time_limit_s=30,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
+    )
     assert att.verified
     g = And((Not(Until(Interval(0, 10), left, right)), Eventually(Interval(0, 10), right)))
-    att2 = plan_pieces([("s1", g)], mission(), check=g, solver="highs", time_limit_s=30)
+    att2 = plan_pieces(
+        [("s1", g)],
+        mission(),
+        check=g,
+        solver="highs",
+        time_limit_s=30,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
+    )
     assert att2.verified  # must leave y <= 2 before reaching x >= 4
 
 
 def test_infeasible_is_proven() -> None:
     f = Eventually(Interval(0, 3), p("x", ">=", 9.0))  # 8 m in 3 s at 1 m/s: impossible
-    att = plan_pieces([("s1", f)], mission(), check=f, solver="highs", time_limit_s=30)
+    att = plan_pieces(
+        [("s1", f)],
+        mission(),
+        check=f,
+        solver="highs",
+        time_limit_s=30,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
+    )
     assert att.status == "infeasible" and att.x is None and not att.verified
 
 
@@ -141,7 +174,16 @@ def test_map_obstacle_is_avoided_between_samples() -> None:
     wall = {"name": "wall", "box": [4.0, 4.2, 0.0, 10.0], "role": "obstacle"}
     m = mission(horizon=12, regions=[wall])
     f = Eventually(Interval(0, 12), p("x", ">=", 6.0))
-    att = plan_pieces([("s1", f)], m, check=f, solver="highs", time_limit_s=30)
+    att = plan_pieces(
+        [("s1", f)],
+        m,
+        check=f,
+        solver="highs",
+        time_limit_s=30,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
+    )
     assert att.status == "infeasible"
 
 
@@ -150,7 +192,16 @@ def test_nonlinear_speed_limit_is_inner_approximated() -> None:
         BinOp("+", BinOp("^", Var("vx"), Num(2)), BinOp("^", Var("vy"), Num(2))), "<=", Num(0.25)
     )
     f = And((Always(Interval(0, 12), speed), Eventually(Interval(0, 12), box(4, 5, 4, 5))))
-    att = plan_pieces([("s1", f)], mission(horizon=12), check=f, solver="highs", time_limit_s=30)
+    att = plan_pieces(
+        [("s1", f)],
+        mission(horizon=12),
+        check=f,
+        solver="highs",
+        time_limit_s=30,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
+    )
     assert att.problem.approximated
     assert any("16-gon" in n for n in att.problem.notes)
     assert att.verified  # the monitor checks the true (nonlinear) predicate
@@ -169,7 +220,16 @@ def test_unknown_variable_is_a_spec_error() -> None:
 
 def test_disjunction_of_goals() -> None:
     f = Eventually(Interval(0, 10), Or((box(8, 9, 8, 9), box(2, 3, 0, 1))))
-    att = plan_pieces([("s1", f)], mission(), check=f, solver="highs", time_limit_s=30)
+    att = plan_pieces(
+        [("s1", f)],
+        mission(),
+        check=f,
+        solver="highs",
+        time_limit_s=30,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
+    )
     assert att.verified
 
 
@@ -181,6 +241,7 @@ def _optimum(f: Formula, m: Mission, objective: str, hull: bool) -> tuple[float,
         time_limit_s=60,
         mip_gap=1e-7,
         maximize_col=prob.r_col if objective == "max_robustness" else None,
+        threads=0,
     )
     assert rep.outcome.status == "optimal"
     assert rep.outcome.x is not None
@@ -216,7 +277,16 @@ def test_hull_binaries_are_shared_with_other_parents() -> None:
     without = build_problem([("s1", f)], mission(8), objective="min_effort", hull=False)
     assert with_hull.model.num_cols > without.model.num_cols  # the hull's copies of x, y
     assert with_hull.model.num_binaries == without.model.num_binaries
-    att = plan_pieces([("s1", f)], mission(8), check=f, solver="highs", time_limit_s=30)
+    att = plan_pieces(
+        [("s1", f)],
+        mission(8),
+        check=f,
+        solver="highs",
+        time_limit_s=30,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
+    )
     assert att.verified
 
 
@@ -226,5 +296,14 @@ def test_eventually_of_a_disjunction_needs_no_binary_of_its_own() -> None:
     f = Eventually(Interval(0, 10), Or((box(8, 9, 8, 9), box(2, 3, 6, 7))))
     prob = build_problem([("s1", f)], mission(), objective="min_effort")
     assert prob.model.num_binaries <= 2 * 11
-    att = plan_pieces([("s1", f)], mission(), check=f, solver="highs", time_limit_s=30)
+    att = plan_pieces(
+        [("s1", f)],
+        mission(),
+        check=f,
+        solver="highs",
+        time_limit_s=30,
+        margin=0.05,
+        mip_gap=1e-4,
+        threads=0,
+    )
     assert att.verified

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -46,7 +47,8 @@ def test_bundled_plans_satisfy_original_spec(
     )
     assert ours >= settings.min_robustness_margin - 1e-6
     assert result.robustness == pytest.approx(ours)
-    stlpy_bridge = pytest.importorskip("stl_preflight.plan.stlpy_bridge")
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))  # bench/_support
+    stlpy_bridge = pytest.importorskip("_support.stlpy_bridge")
     pytest.importorskip("stlpy")
     theirs = stlpy_bridge.stlpy_robustness(
         parsed.formula,
@@ -57,6 +59,12 @@ def test_bundled_plans_satisfy_original_spec(
     )
     assert theirs >= 0.0  # stlpy's until is weaker than ours, so theirs >= ours
     record = store.get("plan", result.plan_id)
+    # the fields plan_record wrote as a dict before PlanRecord (issue 17): the same, no more
+    assert set(record) == {
+        "spec", "key", "mission", "level", "objective", "verified", "robustness",
+        "map_robustness", "min_margin", "time_step_s", "mission_time_step_s", "substeps",
+        "horizon_steps", "waypoints", "solver",
+    }  # fmt: skip
     assert record["verified"] is True and record["spec"] == spec
     assert record["mission"]["name"] == mission and record["level"] == 1
     assert len(record["waypoints"]) == len(result.waypoints) and {
@@ -108,6 +116,7 @@ def test_objectives_on_half_plane(settings: Settings, store: Store) -> None:
         store=store,
         time_limit_s=60,
         pictures=False,
+        optimal=True,  # the objective's optimum, not the fast default's first plan improved for 2 s
     )
     assert robust.status == "planned" and robust.robustness is not None
     assert robust.robustness > settings.min_robustness_margin + 0.1
@@ -119,6 +128,7 @@ def test_objectives_on_half_plane(settings: Settings, store: Store) -> None:
         store=store,
         time_limit_s=60,
         pictures=False,
+        optimal=True,
     )
     assert early.status == "planned" and early.completion_step is not None
     assert 10 <= early.completion_step < 30  # ~13 m of route at <= 1 m/s

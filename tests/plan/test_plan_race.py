@@ -66,6 +66,7 @@ def test_race_finds_a_feasible_point_of_the_callers_model() -> None:
         [model, nudged],
         time_limit_s=30,
         on_incumbent=lambda *_: seen.append(threading.current_thread()),
+        mip_gap=1e-4,
     )
     assert out.status in ("optimal", "feasible")
     assert out.x is not None
@@ -78,7 +79,9 @@ def test_race_finds_a_feasible_point_of_the_callers_model() -> None:
 def test_race_proves_infeasibility() -> None:
     # from (1, 1) at rest with |a| <= 1 the goal 6+ m away cannot be reached in 3 steps
     model = _zero(build_problem([("s", _reach(3))], _mission()).model)
-    out = race_highs([model, model.with_cost(model.integrality.astype(float))], time_limit_s=30)
+    out = race_highs(
+        [model, model.with_cost(model.integrality.astype(float))], time_limit_s=30, mip_gap=1e-4
+    )
     assert out.status == "infeasible"
     assert out.x is None
 
@@ -87,9 +90,9 @@ def test_race_leaves_the_callers_solver_threads_alone() -> None:
     # HiGHS keeps one scheduler per thread; racers use threads=1 on their own threads, so a
     # default solve on this thread before and after still works
     model = build_problem([("s", _reach(12))], _mission(), objective="min_effort").model
-    before = solve_highs(model, time_limit_s=30)
-    rep = solve_model(model, solver="highs", time_limit_s=30)
-    after = solve_highs(model, time_limit_s=30)
+    before = solve_highs(model, time_limit_s=30, mip_gap=1e-4, threads=0)
+    rep = solve_model(model, solver="highs", time_limit_s=30, mip_gap=1e-4, threads=0)
+    after = solve_highs(model, time_limit_s=30, mip_gap=1e-4, threads=0)
     assert before.status == after.status == "optimal"
     assert rep.outcome.status == "optimal"
     assert rep.outcome.objective == pytest.approx(before.objective, rel=1e-3)
@@ -107,7 +110,7 @@ def test_a_failed_race_falls_back_to_one_solve(monkeypatch: pytest.MonkeyPatch) 
 
     monkeypatch.setattr(sh, "race_highs", broken)
     model = _zero(build_problem([("s", _reach(12))], _mission()).model)
-    rep = solve_model(model, solver="highs", time_limit_s=30)
+    rep = solve_model(model, solver="highs", time_limit_s=30, mip_gap=1e-4, threads=0)
     assert rep.outcome.status in ("optimal", "feasible")
     assert rep.outcome.x is not None and model.residual(rep.outcome.x) <= 1e-5
     assert any("race failed" in n for n in rep.notes)

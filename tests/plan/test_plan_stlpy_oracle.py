@@ -2,21 +2,25 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from stl_preflight.config import Settings
 from stl_preflight.mission.resolve import parse_for_mission
-from stl_preflight.plan import scenarios
 from stl_preflight.plan.problem import build_problem
 from stl_preflight.plan.solve import solve_model
 from stl_preflight.store import Store
 from stl_preflight.tools.planning import plan_mission
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))  # bench/_support
+from _support import scenarios
+
 stlpy = pytest.importorskip("stlpy")
-from stl_preflight.plan.stlpy_bridge import stlpy_micp, stlpy_robustness  # noqa: E402
+from _support.stlpy_bridge import stlpy_micp, stlpy_robustness  # noqa: E402
 
 BENCH = {
     "reach-avoid": "ReachAvoid",
@@ -103,7 +107,7 @@ def test_same_optimum_as_stlpy_gurobi(make, settings: Settings) -> None:
     prob = build_problem(
         [("s", parsed.formula)], sc.mission, objective="max_robustness", margin=0.05
     )
-    ours = solve_model(prob.model, solver="highs", time_limit_s=60, mip_gap=1e-6)
+    ours = solve_model(prob.model, solver="highs", time_limit_s=60, mip_gap=1e-6, threads=0)
     x0 = prob.states(prob.model.col_lo)[0]
     solver = stlpy_micp(parsed.formula, prob, x0, horizon_steps=sc.horizon)
     try:
@@ -123,7 +127,7 @@ def test_same_infeasibility_as_stlpy_gurobi() -> None:
     prob = build_problem(
         [("s", parsed.formula)], sc.mission, objective="max_robustness", margin=0.05
     )
-    ours = solve_model(prob.model, solver="highs", time_limit_s=60)
+    ours = solve_model(prob.model, solver="highs", time_limit_s=60, mip_gap=1e-4, threads=0)
     solver = stlpy_micp(
         parsed.formula, prob, prob.states(prob.model.col_lo)[0], horizon_steps=sc.horizon
     )

@@ -11,6 +11,7 @@ import pytest
 
 from stl_preflight.config import Settings
 from stl_preflight.mission.model import Mission, Region, Start, Vehicle, Workspace
+from stl_preflight.reach import moves
 from stl_preflight.tools.feasibility import check_feasibility
 
 pytestmark = pytest.mark.slow
@@ -83,8 +84,15 @@ def test_abstraction_is_only_necessary_for_a_sluggish_vehicle(di_settings: Setti
     assert confirmed.value_at_start is not None and confirmed.value_at_start > 0.5
 
 
-def test_velocity_pieces_go_to_the_4d_grid(di_settings: Settings) -> None:
+def test_velocity_pieces_go_to_the_4d_grid(
+    di_settings: Settings, monkeypatch: pytest.MonkeyPatch
+) -> None:
     mission = small(accel=1.0)
     slow_arrival = "F[0,8](goal & vx <= 0.3 & vx >= -0.3 & vy <= 0.3 & vy >= -0.3)"
+    # by default one straight rest-to-rest flight proves it (reach.moves) before the grid
+    piece = _piece(slow_arrival, mission, di_settings.replace(reach_confirm_4d=False))
+    assert (piece.verdict, piece.method) == ("feasible", "move-witness")
+    # without that witness the 4-D grid decides, and agrees
+    monkeypatch.setattr(moves, "witness", lambda *args: None)
     piece = _piece(slow_arrival, mission, di_settings.replace(reach_confirm_4d=False))
     assert (piece.verdict, piece.method) == ("feasible", "4d-grid")

@@ -197,3 +197,51 @@ def test_reach_time_budget_stops_a_running_solve() -> None:
         solve(Problem(values, (Stretch(10.0, 0.0),)), grid, SingleIntegrator(2, 1.0),
               budget=WallClock(0.0), label="the test solve")  # fmt: skip
     assert "reach_time_limit_s=0" in str(err.value) and "the test solve" in str(err.value)
+
+
+def test_parent_check_returns_an_updated_result_and_changes_neither_input(
+    settings: Settings, field
+) -> None:  # type: ignore[no-untyped-def]
+    # the level-2 case above, one layer down: FeasibilityRun.parent_check on the G piece
+    from stl_preflight.mission.resolve import parse_for_mission
+    from stl_preflight.reach.cache import ResultCache
+    from stl_preflight.reach.run import FeasibilityRun, needs_parent, piece_result
+    from stl_preflight.stl.decompose import decompose
+
+    mission = field()
+    spec = parse_for_mission(
+        {"stl_formula": "F[0,10](goal & right)", "atomic_predicates": {"right": "x >= 5"}}, mission
+    )
+    dec = decompose(spec, 2)
+    run = FeasibilityRun(
+        mission, spec, mission.start_with(), settings, ResultCache(None, enabled=False), None
+    )
+    (sub,) = [s for s in dec.subformulas if s.text.startswith("G")]
+    before = piece_result(sub, run.check_piece(sub.formula))
+    assert needs_parent(sub, before)
+    snapshot = before.model_dump()
+    parent, after = run.parent_check(sub, before)
+    assert before.model_dump() == snapshot  # the input result is untouched
+    assert parent.verdict == "feasible" and parent.id == sub.id
+    assert not after.conclusive
+    assert [r.kind for r in after.reasons] == [
+        *(r.kind for r in before.reasons),
+        "conservative_split",
+    ]
+    assert after.sentence.startswith(before.sentence) and parent.sentence in after.sentence
+
+
+def test_a_piece_without_a_tube_gets_no_picture_and_a_log_line(
+    settings: Settings, field, caplog: pytest.LogCaptureFixture
+) -> None:  # type: ignore[no-untyped-def]
+    # ¬(p U q) has no tube (tubes.nnf raises Unsupported): the picture loop must skip it,
+    # say so in the log, and leave the verdict alone (marginal: undecided, not a crash)
+    spec = {"stl_formula": "!(x >= 1 U[0,5] goal)"}
+    with caplog.at_level("INFO", logger="stl_preflight.reach.pictures"):
+        report = check_feasibility(spec, field(), level=0, settings=settings, pictures="all")
+    (piece,) = report.subformulas
+    assert piece.verdict == "marginal"
+    assert piece.picture is None and report.pictures == []
+    assert any(
+        piece.id in r.getMessage() and "no picture" in r.getMessage() for r in caplog.records
+    )

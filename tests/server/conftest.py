@@ -2,9 +2,6 @@
 
 from __future__ import annotations
 
-import os
-import shutil
-import sys
 from collections.abc import AsyncIterator, Callable
 from contextlib import AbstractAsyncContextManager, asynccontextmanager
 from pathlib import Path
@@ -12,26 +9,11 @@ from typing import Any
 
 import pytest
 from mcp import ClientSession
-from mcp.client.stdio import StdioServerParameters, stdio_client
+from mcp.client.stdio import stdio_client
+from server_helpers import console_script, server_env
 
+from stl_preflight.clients.server import server_parameters
 from stl_preflight.config import Settings
-
-
-def console_script() -> str:
-    """The installed ``stl-preflight`` console script (next to the interpreter, else on PATH)."""
-    here = Path(sys.executable).parent / "stl-preflight"
-    if here.is_file():
-        return str(here)
-    found = shutil.which("stl-preflight")
-    if found is None:
-        pytest.fail("the stl-preflight console script is not installed (run `make dev`)")
-    return found
-
-
-def server_env(settings: Settings) -> dict[str, str]:
-    env = dict(os.environ)
-    env["STL_PREFLIGHT_DATA_DIR"] = str(settings.data_dir)
-    return env
 
 
 @pytest.fixture
@@ -47,11 +29,7 @@ def connect(
 
     @asynccontextmanager
     async def _connect(**session_kwargs: Any) -> AsyncIterator[ClientSession]:
-        params = StdioServerParameters(
-            command=script,
-            args=["serve", "--data-dir", str(settings.data_dir), "--log-level", "WARNING"],
-            env=server_env(settings),
-        )
+        params = server_parameters(settings.data_dir, command=[script], env=server_env(settings))
         with open(tmp_path / "server-stderr.log", "w", encoding="utf-8") as errlog:
             async with (
                 stdio_client(params, errlog=errlog) as (read, write),

@@ -14,9 +14,9 @@ from typing import Any
 
 import anyio
 import pytest
-from conftest import server_env
 from mcp import ClientSession
 from mcp.client.stdio import StdioServerParameters, stdio_client
+from server_helpers import server_env
 
 from stl_preflight.config import Settings
 

@@ -141,7 +141,9 @@ def test_inspector_cli_calls_every_tool_and_reads_a_resource_and_a_prompt(
         return data
 
     missions = structured("list_missions", {})
-    assert [m["name"] for m in missions["missions"]] == ["corridor", "half-plane", "school-bus"]
+    assert [m["name"] for m in missions["missions"]] == [
+        "corridor", "corridor-windy", "half-plane", "half-plane-windy", "school-bus",
+    ]  # fmt: skip
     described = structured("describe_mission", {"mission": "corridor"})
     assert described["mission"]["name"] == "corridor" and described["pictures"]
     pieces = structured("decompose_stl", {"spec": CORRIDOR_EMPTY_TARGET, "mission": "corridor"})

@@ -84,7 +84,7 @@ def report_data() -> dict[str, Any]:
             {"code": "shadowed-region", "severity": "info", "names": ["o1"], "message": "o1 shadows"},
         ],
         joint={"status": "infeasible", "conflict_ids": ["s1", "s2"], "minimal": True,
-               "message": "s1 and s2 cannot hold together"},
+               "message": "s1 and s2 cannot hold together", "level": 1, "conclusive": True},
         grid={"position": {"shape": [101, 101]}},
         timings={"pieces_s": 1.0, "total_s": 1.5},
         report_id="r-0123456789",

@@ -184,7 +184,7 @@ async def test_server_describes_a_mission_with_text_and_a_map_image(connect: Any
     assert len(images) == 1 and images[0].mime_type == "image/png"
     assert base64.b64decode(images[0].data).startswith(b"\x89PNG")
     names = [m["name"] for m in (listing.structured_content or {})["missions"]]
-    assert names == ["corridor", "half-plane", "school-bus"]
+    assert names == ["corridor", "corridor-windy", "half-plane", "half-plane-windy", "school-bus"]
 
 
 async def test_server_serves_mission_resources_and_the_schema(connect: Any) -> None:

@@ -12,7 +12,8 @@ from stl_preflight.config import Settings
 from stl_preflight.errors import MissionError, PreflightError, SpecError
 from stl_preflight.prompts import load_template, template_fields, template_names
 from stl_preflight.prompts.translate import translate_command_prompt
-from stl_preflight.tools.common import check_level, spec_mapping
+from stl_preflight.stl.parser import spec_object
+from stl_preflight.tools.common import check_level
 from stl_preflight.tools.decompose import decompose_stl
 from stl_preflight.tools.missions import describe_mission, list_missions
 
@@ -34,7 +35,13 @@ def test_tools_describe_mission_saves_the_map_and_summarises_the_clock(settings:
 
 def test_tools_list_missions_gives_roles_and_examples() -> None:
     missions = {m.name: m for m in list_missions().missions}
-    assert set(missions) == {"corridor", "half-plane", "school-bus"}
+    assert set(missions) == {
+        "corridor",
+        "corridor-windy",
+        "half-plane",
+        "half-plane-windy",
+        "school-bus",
+    }
     bus = missions["school-bus"]
     assert bus.regions["goal"] == ["g1", "g2", "g3"] and "school" in bus.regions["obstacle"]
     assert "correct" in bus.examples and bus.state_vars == ["x", "y", "vx", "vy"]
@@ -57,9 +64,9 @@ def test_tools_reject_bad_levels_and_bad_json_with_a_fix() -> None:
     with pytest.raises(PreflightError, match="level"):
         check_level(5)
     with pytest.raises(SpecError) as caught:
-        spec_mapping('{"stl_formula": "F g1",}')
+        spec_object('{"stl_formula": "F g1",}')
     assert caught.value.position is not None and "Fix:" in str(caught.value)
-    assert spec_mapping("F[0,5] g1") == {"stl_formula": "F[0,5] g1"}
+    assert spec_object("F[0,5] g1") == {"stl_formula": "F[0,5] g1"}
     with pytest.raises(MissionError, match="school-bus"):
         decompose_stl({"stl_formula": "F g1"}, 1, "moon-base")
 

@@ -52,6 +52,20 @@
   text: "F[0,10] g1"
   facts: {time_unit: step}
 
+# ------------------------------------------------------------------ spellings of issue 12
+- id: abs-band
+  spec: {stl_formula: "G[0,10](abs(x - 5) <= 2)"}
+  text: "G[0,10](-2 <= x - 5 & x - 5 <= 2)"
+
+- id: unit-in-interval-makes-seconds
+  spec: {stl_formula: "F[0,10s] x >= 9"}
+  text: "F[0,10](x >= 9)"
+  facts: {time_unit: s}
+
+- id: quoted-name
+  spec: {stl_formula: "F[0,10] 'g1'", atomic_predicates: {g1: "x >= 9"}}
+  text: "F[0,10] g1"
+
 # ------------------------------------------------------------------ comparisons
 - id: inline-equality
   spec:
@@ -190,19 +204,19 @@
   spec:
     stl_formula: "G[0,60](o1 -> F[0,10] g1)"
     atomic_predicates: {o1: "x <= 1", g1: "x >= 9"}
-  text: "G[0,60](!o1 | F[0,10] g1)"
+  text: "G[0,60](o1 -> F[0,10] g1)"
 
 - id: implication-words-and-arrows
   spec:
     stl_formula: "(a implies b) & (a => b) & (a → b)"
     atomic_predicates: {a: "x <= 1", b: "y <= 1"}
-  text: "(!a | b) & (!a | b) & (!a | b)"
+  text: "(a -> b) & (a -> b) & (a -> b)"
 
 - id: iff
   spec:
     stl_formula: "G[0,10](a <-> b)"
     atomic_predicates: {a: "x <= 1", b: "y <= 1"}
-  text: "G[0,10]((!a | b) & (a | !b))"
+  text: "G[0,10](a <-> b)"
 
 - id: true-false-constants
   spec: {stl_formula: "G[0,5] True & F[0,5] ⊤ & !false"}
@@ -360,8 +374,8 @@
   error: {where: stl_formula, message: "sqrt(...) are not supported", position: 8, code: function, fix: "vx^2 + vy^2 <= 1"}
 
 - id: err-abs
-  spec: {stl_formula: "G[0,10](abs(x - 5) <= 2)"}
-  error: {where: stl_formula, message: "abs(...)", position: 8, code: function, fix: "-2 <= x - 5 <= 2"}
+  spec: {stl_formula: "G[0,10](abs(x - 5) + y <= 2)"}
+  error: {where: stl_formula, message: "abs(...)", position: 8, code: function, fix: "polynomial"}
 
 - id: err-in-predicate-entry
   spec:
@@ -411,13 +425,13 @@
   spec: {stl_formula: "G[0,10](x >= 1 y <= 2)"}
   error: {where: stl_formula, message: "ambiguous '1 y'", position: 15, code: ambiguous}
 
-- id: err-unit-in-interval
-  spec: {stl_formula: "F[0,10s] x >= 9"}
-  error: {where: stl_formula, message: "found the unit 's'", position: 6, code: bad_interval}
+- id: err-unit-on-some-bounds
+  spec: {stl_formula: "F[0,10s] x >= 9 & G[0,5] y <= 1"}
+  error: {where: stl_formula, message: "this one has none", position: 22, code: bad_interval}
 
-- id: err-quoted-name
-  spec: {stl_formula: "F[0,10] 'g1'", atomic_predicates: {g1: "x >= 9"}}
-  error: {where: stl_formula, message: "unexpected character", position: 8, fix: "remove the quotes"}
+- id: err-quote-not-closed
+  spec: {stl_formula: "F[0,10] 'g1", atomic_predicates: {g1: "x >= 9"}}
+  error: {where: stl_formula, message: "unexpected character", position: 8, fix: "close the quote"}
 
 - id: err-temporal-operator-without-body
   spec: {stl_formula: "F[0,10] & g1", atomic_predicates: {g1: "x >= 9"}}

@@ -41,6 +41,7 @@ from stl_preflight.stl.ast import (
 )
 from stl_preflight.stl.parser import parse_formula
 from stl_preflight.stl.printer import to_text
+from stl_preflight.stl.sugar import iff, implies
 
 VARS: tuple[str, ...] = ("x", "y", "vx", "vy")
 
@@ -194,6 +195,8 @@ def formulas(
             _nary(Or, inner),
             st.builds(Until, iv, inner, inner),
             inner.map(Not),
+            st.builds(implies, inner, inner),  # an Or / And the printer writes as -> / <->
+            st.builds(iff, inner, inner),
             atoms,
         )
 

@@ -110,7 +110,7 @@ def test_until_head_interval_starts_at_zero_and_keeps_end() -> None:
         Eventually(Interval(5, 10, hi_open=True), B),
     ]
     horizon = Until(Interval(2, None), A, B)
-    assert formulas_of(horizon, 1, horizon_steps=60) == [
+    assert formulas_of(horizon, 1) == [
         Always(Interval(0, None), A),
         Eventually(Interval(2, None), B),
     ]

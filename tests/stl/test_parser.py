@@ -236,7 +236,7 @@ def test_unknown_name_suggests_close_match_and_case() -> None:
             "expected a text",
         ),
         (
-            {"stl_formula": "F a", "atomic_predicates": {"my goal": "x >= 1"}},
+            {"stl_formula": "F a", "atomic_predicates": {"my goal!": "x >= 1"}},
             "atomic_predicates",
             "not a usable",
         ),

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 from hypothesis import HealthCheck, given, settings
 from strategies import NAMED, PREDICATE_TEXTS, exprs, formulas, specs, state_formulas
@@ -21,11 +23,13 @@ from stl_preflight.stl.ast import (
     Ref,
     Until,
     Var,
+    children,
     refs,
     walk,
 )
 from stl_preflight.stl.parser import parse_formula, parse_spec
 from stl_preflight.stl.printer import expr_text, num_text, to_spec_dict, to_text
+from stl_preflight.stl.sugar import iff, implies
 
 P = PREDICATE_TEXTS
 _SETTINGS = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -45,6 +49,32 @@ def _valid(f: Formula) -> bool:
 def test_roundtrip_random_formulas(f: Formula) -> None:
     assert _valid(f)
     assert _reparse(f) == f
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(formulas(max_depth=3))
+def test_printed_text_is_a_fixed_point(f: Formula) -> None:
+    # equality ignores how an Or/And was written; the text does not: -> and <-> survive
+    text = to_text(f)
+    assert to_text(_reparse(f)) == text
+    assert _arrows(f) == (len(re.findall(r"(?<!<)->", text)), text.count("<->"))
+
+
+def _arrows(f: Formula) -> tuple[int, int]:
+    """(implications, equivalences) the tree says were written (an independent count: an
+    equivalence holds each side twice, counted once)."""
+    if isinstance(f, Ref):
+        return (0, 0)
+    if isinstance(f, Or) and f.sugar == "->":
+        a, b = _arrows(f.args[0]), _arrows(f.args[1])
+        return (1 + a[0] + b[0], a[1] + b[1])
+    if isinstance(f, And) and f.sugar == "<->":
+        first = f.args[0]
+        assert isinstance(first, Or)
+        a, b = _arrows(first.args[0]), _arrows(first.args[1])
+        return (a[0] + b[0], 1 + a[1] + b[1])
+    counts = [_arrows(c) for c in children(f)]
+    return (sum(c[0] for c in counts), sum(c[1] for c in counts))
 
 
 @_SETTINGS
@@ -102,6 +132,18 @@ I10 = Interval(0.0, 10.0)
         (Until(I10, a, Until(I10, b, c)), "o1 U[0,10] (g1 U[0,10] left)"),
         (Until(I10, Always(I10, a), b), "(G[0,10] o1) U[0,10] g1"),
         (Not(Predicate(x, ">=", Num(1.0))), "!(x >= 1)"),
+        (implies(a, b), "o1 -> g1"),
+        (implies(Not(a), b), "!o1 -> g1"),
+        (Or((Not(a), b)), "!o1 | g1"),
+        (iff(a, b), "o1 <-> g1"),
+        (implies(implies(a, b), c), "(o1 -> g1) -> left"),
+        (implies(a, implies(b, c)), "o1 -> g1 -> left"),
+        (implies(And((a, b)), c), "o1 & g1 -> left"),
+        (iff(implies(a, b), c), "o1 -> g1 <-> left"),
+        (implies(a, iff(b, c)), "o1 -> (g1 <-> left)"),
+        (And((implies(a, b), c)), "(o1 -> g1) & left"),
+        (Always(I10, implies(a, Eventually(I10, b))), "G[0,10](o1 -> F[0,10] g1)"),
+        (implies(Always(I10, a), b), "(G[0,10] o1) -> g1"),
         (Predicate(BinOp("+", BinOp("*", Num(2.0), x), y), "<=", Num(3.0)), "2*x + y <= 3"),
         (Predicate(Var("vx"), "==", Num(0.5)), "vx == 0.5"),
         (Predicate(x, ">=", Num(-1.0)), "x >= -1"),

@@ -12,6 +12,7 @@ from __future__ import annotations
 import re
 
 import numpy as np
+import pytest
 
 from stl_preflight.config import Settings
 from stl_preflight.mission.loader import load_mission
@@ -42,6 +43,7 @@ def _replay(plan: dict[str, object], spec: dict[str, object], mission: Mission) 
     )
 
 
+@pytest.mark.slow
 def test_pieces_feasible_alone_but_not_together_is_infeasible_with_minimal_ids(
     settings: Settings, store: Store
 ) -> None:
@@ -49,7 +51,9 @@ def test_pieces_feasible_alone_but_not_together_is_infeasible_with_minimal_ids(
     report = check_feasibility(
         _example(mission, "g3-on-the-right"),
         mission,
-        settings=settings,
+        # minimality is proven by re-solves within the joint budget; on a busy machine the
+        # default 20 s ran out (an honest "may not be minimal"): the test is about the proof
+        settings=settings.replace(joint_time_limit_s=120.0),
         store=store,
         pictures="none",
     )
@@ -58,7 +62,7 @@ def test_pieces_feasible_alone_but_not_together_is_infeasible_with_minimal_ids(
     texts = {s.id: s.text for s in report.subformulas}
     assert sorted(texts[i] for i in report.conflict_ids) == ["F[0,30] g3", "G[0,30] Left"]
     assert report.infeasible_ids == report.conflict_ids
-    assert report.joint is not None and report.joint["conclusive"] and report.joint["minimal"]
+    assert report.joint is not None and report.joint.conclusive and report.joint.minimal
     assert report.witness_plan_id is None
 
 
@@ -95,19 +99,20 @@ def test_conflict_from_a_conservative_split_is_rechecked_on_the_original(
         spec, mission, level=1, settings=settings, store=store, pictures="none"
     )
     assert report.joint is not None
-    assert report.joint["level"] == 1
-    assert report.joint["exact_recheck"]["status"] == "feasible"
+    assert report.joint.level == 1
+    assert report.joint.exact_recheck is not None
+    assert report.joint.exact_recheck.status == "feasible"
     assert report.verdict == "feasible"
     assert report.infeasible_ids == []
     assert report.witness_plan_id is not None
     assert _replay(store.get("plan", report.witness_plan_id), spec, mission) >= 0.0
     # a level-1 report quotes only its own IDs: the level-0 re-check (whose s1, s2 mean other
     # formulas) is reported by formula texts
-    recheck = report.joint["exact_recheck"]
+    recheck = report.model_dump(mode="json")["joint"]["exact_recheck"]
     assert "conflict_ids" not in recheck and not re.search(r"\bs\d+\b", recheck["message"])
     own = {p.id for p in report.subformulas}
-    quoted = set(re.findall(r"\bs\d+\b", report.summary + str(report.joint["message"])))
+    quoted = set(re.findall(r"\bs\d+\b", report.summary + str(report.joint.message)))
     assert quoted <= own
     assert not re.search(
-        r"\bs\d+\b", str(report.joint["message"]).split("original spec is feasible")[1]
+        r"\bs\d+\b", str(report.joint.message).split("original spec is feasible")[1]
     )

@@ -78,6 +78,7 @@ def test_real_crazyflie_is_refused_without_allow_real_vehicle(
         emu.close()
 
 
+@pytest.mark.slow
 def test_crazyflie_link_loss_holds_and_lands(
     plan_id: str, cf_settings: Settings, store: Store, emulator: CrazyflieEmulator
 ) -> None:

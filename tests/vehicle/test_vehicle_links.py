@@ -46,6 +46,7 @@ def _wait_for(path: Path, seconds: float) -> bool:
     return path.exists()
 
 
+@pytest.mark.slow
 def test_pymavlink_itself_executes_a_bin_path(tmp_path: Path) -> None:
     """The threat is real: handed straight to pymavlink, the marker script runs."""
     pytest.importorskip("pymavlink")

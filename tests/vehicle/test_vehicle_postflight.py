@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from test_vehicle_gates import CORNER, SPEC, mission, record
+from test_vehicle_gates import CORNER, SPEC, mission, record, single_wps
 
 from stl_preflight.mission.pathcheck import check_path
 from stl_preflight.mission.resolve import parse_for_mission
@@ -63,6 +63,39 @@ def test_corner_cut_between_waypoints_is_seen_in_the_plan_and_in_the_flight() ->
     assert result.robustness is not None and planned.robustness >= 0 and result.robustness >= 0
     assert abs(result.robustness - planned.robustness) <= err + 0.01
     assert result.complete
+    # the spec holds, the map does not: the flight is not "satisfied" (the demo once
+    # reported satisfied=True beside violated_ids=[map:workspace])
+    assert result.satisfied is False
+
+
+def _samples_along(points: list[tuple[float, float, float]]) -> list[TelemetrySample]:
+    return [TelemetrySample(host_time_s=t, vehicle_time_s=t, x=x, y=y, z=0.5) for t, x, y in points]
+
+
+def test_a_path_along_the_workspace_edge_is_inside_it() -> None:
+    """Flying exactly on the boundary (rounding puts it 1e-17 m outside) breaks nothing: the
+    workspace is closed, and the planner and the gates accept within ACCEPT_TOL too. A path
+    1 cm outside is a violation, and the flight is then not satisfied."""
+    m = mission()
+    m["regions"] = [{"name": "g", "box": [5, 6, 0.25, 1], "role": "goal"}]
+    m["start"] = {"x": 3.0, "y": 0.0}
+    wps = single_wps([(3.0, 0.0), (5.5, 0.0), (5.5, 0.5)])
+    plan = FlightPlan.from_record("p-edge", record(m, wps))
+    times = np.linspace(0.0, 4.0, 81)
+    xs = np.minimum(3.0 + 1.25 * times, 5.5)
+
+    def flown(edge_y: float) -> list[TelemetrySample]:
+        ys = np.where(times <= 2.0, edge_y, 0.25 * (times - 2.0))
+        return _samples_along(list(zip(times, xs, ys, strict=True)))
+
+    ok = check_flight(plan, flown(-1e-17), 0.0)
+    assert ok.robustness is not None and ok.robustness == pytest.approx(0.25)
+    assert ok.violations == () and ok.satisfied is True
+    bad = check_flight(plan, flown(-0.01), 0.0)
+    assert [v.id for v in bad.violations] == ["map:workspace"]
+    assert bad.violations[0].robustness == pytest.approx(-0.01)
+    assert bad.robustness == pytest.approx(0.25)  # F[0,2] g still holds
+    assert bad.satisfied is False
 
 
 def test_violation_ids_are_the_decomposition_ids_of_the_plan_level() -> None:
@@ -76,7 +109,7 @@ def test_violation_ids_are_the_decomposition_ids_of_the_plan_level() -> None:
     samples, t0 = fly(plan)
     result = check_flight(plan, samples, t0)
     spec = parse_for_mission(SPEC, plan.mission)
-    dec = decompose(spec, plan.level, horizon_steps=plan.mission.horizon_steps)
+    dec = decompose(spec, plan.level)
     failing = [
         s.id
         for s in dec.subformulas

@@ -15,9 +15,11 @@ import pytest
 from vehicle_helpers import plan_record
 
 from stl_preflight.config import Settings
+from stl_preflight.contracts import PlanRecord
 from stl_preflight.errors import NotFoundError
 from stl_preflight.store import RecordIntegrityError, Store, owner_alive, owner_info
 from stl_preflight.tools.execute import execute_on_drone
+from stl_preflight.vehicle.base import FlightPlan
 
 
 def _sql(store: Store, statement: str, *args: object) -> None:
@@ -121,6 +123,28 @@ def test_non_finite_numbers_are_valid_json_in_the_store(store: Store) -> None:
     assert json.loads(sample, parse_constant=strict) == {"x": "NaN", "y": 1.0}
 
 
+def test_an_old_format_plan_record_still_loads(store: Store) -> None:
+    """A record written before ``PlanRecord`` (no ``key``, ``objective``, ``substeps``…, an
+    extra field of its own, robustness stored as the string ``"Infinity"``) is read through
+    the signed store into the model and into a flyable plan."""
+    old = {**plan_record(), "robustness": float("inf"), "written_by": "0.1"}
+    assert "key" not in old and "objective" not in old
+    plan_id = store.put("plan", old)
+    stored = store.get("plan", plan_id)
+    assert stored["robustness"] == "Infinity"  # jsonsafe's spelling on disk
+    record = PlanRecord.model_validate(stored)
+    assert record.robustness == float("inf") and record.key is None and record.substeps is None
+    assert (
+        record.level == 1
+        and record.verified is True
+        and record.model_extra == {"written_by": "0.1"}
+    )
+    plan = FlightPlan.from_record(plan_id, record)
+    assert plan.verified and plan.robustness == float("inf")
+    assert [w.x for w in plan.waypoints] == [w["x"] for w in old["waypoints"]]
+    assert FlightPlan.from_record(plan_id, stored).waypoints == plan.waypoints
+
+
 def test_hostile_strings_round_trip(store: Store) -> None:
     record = plan_record()
     record["mission"] = {**record["mission"], "name": '\ud800 \u00e9 \x00 "}'}
@@ -186,6 +210,7 @@ def _writer(path: str, n: int, tag: int, out: multiprocessing.Queue) -> None:  #
     out.put(errors)
 
 
+@pytest.mark.slow
 def test_concurrent_writer_processes_never_see_database_locked(tmp_path: Path) -> None:
     path = str(tmp_path / "data" / "db.sqlite3")
     assert not Store(path).key_path.exists()  # created lazily, by the first writer
