@@ -20,7 +20,8 @@ for single integrators (the piecewise-constant velocity the plan assumed).
 **Backend protocol.** A backend executes the timed path *in the vehicle's own clock*
 (``start_path`` returns the vehicle time at which mission time 0 begins); the flight
 runner only monitors telemetry freshness, the geofence and abort requests and calls
-``hold``/``land``/``emergency_stop``.
+``hold``/``land``/``emergency_stop``, on the clock the backend names
+(``flight_clock``, :mod:`stl_preflight.vehicle.clock`).
 """
 
 from __future__ import annotations
@@ -28,13 +29,16 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from stl_preflight import jsonsafe
 from stl_preflight.contracts.plan_record import PlanRecord
 from stl_preflight.errors import VehicleError
 from stl_preflight.mission.model import Mission
 from stl_preflight.stl.continuous import Trajectory
+
+if TYPE_CHECKING:  # clock.py reads TelemetrySample from here
+    from stl_preflight.vehicle.clock import FlightClock
 
 Vec3 = tuple[float, float, float]
 ZOH_TOL_M = 1e-4
@@ -401,6 +405,10 @@ class VehicleBackend(Protocol):
 
     def connect(self, timeout_s: float) -> LinkInfo: ...
 
+    def flight_clock(self) -> FlightClock:
+        """The clock the runner watches this vehicle on: ``HostClock`` over a link."""
+        ...
+
     def preflight(
         self, plan: FlightPlan, *, min_battery_fraction: float, start_tolerance_m: float
     ) -> Preflight: ...
@@ -412,7 +420,9 @@ class VehicleBackend(Protocol):
     def arm(self) -> None: ...
 
     def takeoff(self, altitude_m: float, timeout_s: float) -> None:
-        """Climb at the current x, y to ``altitude_m``; returns once there (or raises)."""
+        """Climb at the current x, y to ``altitude_m``; returns once there (or raises).
+
+        ``timeout_s`` is on the ``flight_clock``."""
         ...
 
     def start_path(self, plan: FlightPlan) -> float:

@@ -54,6 +54,7 @@ from stl_preflight.vehicle.base import (
     TelemetrySample,
     Vec3,
 )
+from stl_preflight.vehicle.clock import FlightClock, HostClock
 from stl_preflight.vehicle.links import parse_vehicle_uri
 
 VAR_CONVERGED = 1e-3
@@ -147,6 +148,9 @@ class CrazyflieBackend:
         self._alt = 0.0
 
     # ------------------------------------------------------------------ link
+    def flight_clock(self) -> FlightClock:
+        return HostClock(self.time_scale)  # over a link: staleness as this host sees it
+
     def connect(self, timeout_s: float) -> LinkInfo:
         connection = parse_vehicle_uri("crazyflie", self.uri).connection  # again, before cflib
         crtp, crazyflie_cls, log_config = _cflib()

@@ -7,12 +7,16 @@ armed. ``start`` hands the flight to a worker thread:
     geofence upload → arm → takeoff → timed path (watchdog, abort, progress) → land
     → close link → post-flight check → flight record + telemetry in SQLite
 
-The worker polls telemetry every ``POLL_S``, stores it in batches (and the live report in
-the flight record every ``SAVE_EVERY_S``, so a crash loses at most that), feeds the watchdog
-(freshness, geofence) and honours ``abort`` (land now, or stop the motors if it is not
-flying). Whatever goes wrong inside the worker, its last act is to land the vehicle and
-record the flight as ``failed`` with the reason: that is why its top level catches every
-exception (a silent thread death would leave a vehicle in the air).
+The worker polls telemetry once per period of the backend's flight clock
+(``vehicle.clock``: ``POLL_S`` wall seconds over a link; one ``LOCKSTEP_S`` step of
+simulated time on the built-in sim, which moves only then, so host load cannot change a
+sim flight), feeds the watchdog (freshness, geofence) on that clock and honours
+``abort`` (land now, or stop the motors if it is not flying). It stores the telemetry in
+batches at most ``POLL_S`` wall seconds apart (and the live report in the flight record
+every ``SAVE_EVERY_S``, so a crash loses at most that). Whatever goes wrong inside the
+worker, its last act is to land the vehicle and record the flight as ``failed`` with the
+reason: that is why its top level catches every exception (a silent thread death would
+leave a vehicle in the air).
 
 **One flight per plan and per vehicle link.** ``prepare`` takes the store's locks
 ``plan:<plan_id>`` and, for a real link, ``link:<key>`` (``links.VehicleLink.key``: the
@@ -55,12 +59,12 @@ from stl_preflight.vehicle.base import (
     VehicleBackend,
     geofence_for,
 )
+from stl_preflight.vehicle.clock import POLL_S, FlightClock
 from stl_preflight.vehicle.links import parse_vehicle_uri
 from stl_preflight.vehicle.models import FlightReport, FlightStatus, TelemetrySummary
 from stl_preflight.vehicle.watchdog import Watchdog
 
 log = logging.getLogger(__name__)
-POLL_S = 0.02
 SAVE_EVERY_S = 1.0  # the flight record follows the live report this often (wall s)
 FAILSAFE = {
     "sim": "nothing: the built-in simulator ran inside the server process and stopped with it",
@@ -85,6 +89,7 @@ def make_backend(
         return SimBackend(
             time_scale=settings.sim_time_scale,  # <= 0: unpaced, as fast as possible
             disturbance=Disturbance.from_mapping(disturbance),
+            lockstep=True,  # it moves when the worker has judged its telemetry (vehicle.clock)
         )
     if disturbance:
         raise VehicleError(
@@ -128,6 +133,8 @@ class Flight:
     watchdog_seen: int = 0
     seq: int = 0
     saved_at: float = 0.0  # wall clock of the last _save
+    unstored: list[TelemetrySample] = field(default_factory=list)  # not yet in the store
+    stored_at: float = 0.0  # wall clock of the last telemetry write
 
     def event(self, text: str) -> None:
         with self.lock:
@@ -360,6 +367,7 @@ def interrupt_if_orphaned(store: Store, flight_id: str) -> FlightReport | None:
 def _run(f: Flight) -> None:
     b = f.backend
     s = f.settings
+    clock = b.flight_clock()
     status: FlightStatus = "completed"
     flying = False
     watchdog = Watchdog(
@@ -376,18 +384,18 @@ def _run(f: Flight) -> None:
         f.event("armed")
         alt = f.plan.start[2]
         flying = True
-        b.takeoff(alt, timeout_s=10.0 + alt / 0.3 / b.time_scale)
+        b.takeoff(alt, timeout_s=clock.span(alt / 0.3, slack_s=10.0))
         f.event(f"took off to {alt:g} m")
-        _drain(f, watchdog)
+        _drain(f, watchdog, clock)
         if f.abort_requested.is_set():
             raise _Aborted()
         f.t0 = b.start_path(f.plan)
         f.message = "flying the plan"
-        watchdog.arm(time.monotonic())
+        watchdog.arm(clock.now())
         landing = False
         while not b.path_done() or watchdog.state == "hold":
-            _drain(f, watchdog)
-            action = watchdog.tick(time.monotonic())
+            _drain(f, watchdog, clock)
+            action = watchdog.tick(clock.now())
             _forward(f, watchdog)
             if action == "hold" and not landing:
                 b.hold()
@@ -403,12 +411,12 @@ def _run(f: Flight) -> None:
                 b.land()
                 landing = True
                 break
-            time.sleep(POLL_S)
+            clock.wait()
         if not landing:
             f.event("path complete")
             b.land()
-        f.message = "landing"
-        if not _wait_landed(f, watchdog, alt) and status == "completed":
+            f.message = "landing"  # (else the message keeps why it lands early)
+        if not _wait_landed(f, watchdog, clock, alt) and status == "completed":
             status = "failed"
         flying = False
     except _Aborted:
@@ -416,7 +424,7 @@ def _run(f: Flight) -> None:
         f.message = "aborted on request before the path started"
         if flying:
             b.land()
-            _wait_landed(f, watchdog, f.plan.start[2])
+            _wait_landed(f, watchdog, clock, f.plan.start[2])
     except Exception as exc:  # the worker's last duty is to get the vehicle down (module docstring)
         status = "failed"
         f.message = f"flight failed: {exc}"
@@ -442,15 +450,15 @@ class _Aborted(Exception):
     pass
 
 
-def _wait_landed(f: Flight, watchdog: Watchdog, alt: float) -> bool:
+def _wait_landed(f: Flight, watchdog: Watchdog, clock: FlightClock, alt: float) -> bool:
     b = f.backend
-    deadline = time.monotonic() + 15.0 + (alt / 0.2 + 5.0) / b.time_scale
-    while not b.landed() and time.monotonic() < deadline:
-        _drain(f, watchdog)
-        watchdog.tick(time.monotonic())
+    deadline = clock.now() + clock.span(alt / 0.2 + 5.0, slack_s=15.0)
+    while not b.landed() and clock.now() < deadline:
+        _drain(f, watchdog, clock)
+        watchdog.tick(clock.now())
         _forward(f, watchdog)
-        time.sleep(POLL_S)
-    _drain(f, watchdog)
+        clock.wait()
+    _drain(f, watchdog, clock)
     if b.landed():
         f.event("landed")
         return True
@@ -458,21 +466,30 @@ def _wait_landed(f: Flight, watchdog: Watchdog, alt: float) -> bool:
     return False
 
 
-def _drain(f: Flight, watchdog: Watchdog) -> None:
+def _drain(f: Flight, watchdog: Watchdog, clock: FlightClock) -> None:
     new = f.backend.poll()
-    if not new:
-        return
-    for smp in new:
-        watchdog.sample(smp)
-    _forward(f, watchdog)
-    with f.lock:
-        f.samples.extend(new)
-        if f.t0 is not None and f.plan.duration_s > 0:
-            f.progress = max(0.0, min(1.0, (new[-1].vehicle_time_s - f.t0) / f.plan.duration_s))
-        seq = f.seq
-        f.seq += len(new)
-    now = time.time()
-    f.store.add_telemetry(f.flight_id, [{**smp.to_dict(), "wall_time_s": now} for smp in new], seq)
+    if new:
+        for smp in new:
+            watchdog.sample(smp, clock.stamp(smp))
+        _forward(f, watchdog)
+        with f.lock:
+            f.samples.extend(new)
+            if f.t0 is not None and f.plan.duration_s > 0:
+                f.progress = max(0.0, min(1.0, (new[-1].vehicle_time_s - f.t0) / f.plan.duration_s))
+        f.unstored.extend(new)
+    if time.time() - f.stored_at >= POLL_S:
+        _store_telemetry(f)
+
+
+def _store_telemetry(f: Flight) -> None:
+    """Write the telemetry not yet stored (one transaction), and the live report when due."""
+    now = f.stored_at = time.time()
+    if f.unstored:
+        batch, f.unstored = f.unstored, []
+        f.store.add_telemetry(
+            f.flight_id, [{**smp.to_dict(), "wall_time_s": now} for smp in batch], f.seq
+        )
+        f.seq += len(batch)
     if now - f.saved_at >= SAVE_EVERY_S:
         _save(f)
 
@@ -486,6 +503,7 @@ def _forward(f: Flight, watchdog: Watchdog) -> None:
 def _finish(f: Flight, status: FlightStatus) -> None:
     from stl_preflight.vehicle.postflight import check_flight, draw_flight
 
+    _store_telemetry(f)  # what the last polls brought
     pictures: list[str] = []
     robustness = None
     complete = False

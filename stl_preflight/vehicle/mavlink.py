@@ -60,6 +60,7 @@ from stl_preflight.vehicle.base import (
     TelemetrySample,
     Vec3,
 )
+from stl_preflight.vehicle.clock import FlightClock, HostClock
 from stl_preflight.vehicle.links import VehicleLink, parse_vehicle_uri
 
 STREAM_HZ = 10.0  # setpoints per vehicle second (PX4 needs > 2 Hz)
@@ -143,6 +144,9 @@ class MavlinkBackend:
         self._alt = 1.0
 
     # ------------------------------------------------------------------ link
+    def flight_clock(self) -> FlightClock:
+        return HostClock(self.time_scale)  # over a link: staleness as this host sees it
+
     def connect(self, timeout_s: float) -> LinkInfo:
         link = parse_vehicle_uri("mavlink", self.uri)  # again, right before the library sees it
         mu = self._mu = _mavutil()

@@ -25,8 +25,16 @@ margins.
 ``n`` is zero-mean Gaussian noise (``noise_std``) from ``numpy.random.default_rng(seed)``:
 the same plan, disturbance and seed give the same flown trajectory (the reference is
 followed in simulated time, whatever the wall clock does). Altitude follows its target at
-``≤ 0.5 m/s``. Telemetry comes at 20 Hz simulated time. The physics thread is paced at
-``time_scale`` simulated seconds per wall second (``Settings.sim_time_scale``).
+``≤ 0.5 m/s``. Telemetry comes at 20 Hz simulated time, paced at ``time_scale`` simulated
+seconds per wall second (``Settings.sim_time_scale``; 0 or less: unpaced).
+
+**Who moves the clock.** ``lockstep=True`` (what a flight gets, ``flights.make_backend``):
+no thread; the simulated world advances only in :meth:`advance`, called by the flight
+worker through its :class:`~stl_preflight.vehicle.clock.VehicleClock` after it has read
+and judged every sample so far (and by :meth:`takeoff` itself). A late worker then
+delays the flight in wall time and changes nothing in it: commands (hold, land) act at
+the same simulated instant on any host load, and the same seed flies the same samples.
+``lockstep=False`` (direct use): a physics thread steps on its own, paced the same way.
 
 ``link_loss_at_s``/``link_loss_s`` (mission time) silence the telemetry for a while, to
 exercise the freshness watchdog.
@@ -53,6 +61,7 @@ from stl_preflight.vehicle.base import (
     TelemetrySample,
     Vec3,
 )
+from stl_preflight.vehicle.clock import LOCKSTEP_S, FlightClock, HostClock, VehicleClock
 
 DT_S = 0.01
 TELEMETRY_PERIOD_S = 0.05
@@ -128,9 +137,12 @@ class SimBackend:
         time_scale: float = 10.0,
         disturbance: Disturbance | None = None,
         start: Vec3 | None = None,
+        lockstep: bool = False,
     ) -> None:
         # <= 0 or inf: unpaced ("as fast as possible", Settings.sim_time_scale)
         self.time_scale = float(time_scale) if time_scale > 0 else math.inf
+        self.lockstep = lockstep
+        self._pace0: tuple[float, float] | None = None  # (wall, simulated) time pacing counts from
         self.disturbance = disturbance or Disturbance()
         self._rng = np.random.default_rng(self.disturbance.seed)
         self._gust_rng = np.random.default_rng((self.disturbance.seed, 1))
@@ -154,7 +166,7 @@ class SimBackend:
 
     # ------------------------------------------------------------------ lifecycle
     def connect(self, timeout_s: float) -> LinkInfo:
-        if self._thread is None:
+        if self._thread is None and not self.lockstep:
             self._thread = threading.Thread(target=self._run, name="sim-physics", daemon=True)
             self._thread.start()
         return LinkInfo(
@@ -198,13 +210,18 @@ class SimBackend:
             self.moved = True
             self._target = [self.p[0], self.p[1], altitude_m]
             self.phase = "takeoff"
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline and not self._stop.is_set():
+        # timeout_s is on the flight's clock: simulated seconds in lockstep, else wall seconds
+        now = self.vehicle_time if self.lockstep else time.monotonic
+        deadline = now() + timeout_s
+        while now() < deadline and not self._stop.is_set():
             with self._lock:
                 if abs(self.p[2] - altitude_m) < 0.02:
                     self.phase = "hold"
                     return
-            time.sleep(0.005)
+            if self.lockstep:
+                self.advance(LOCKSTEP_S)
+            else:
+                time.sleep(0.005)
         raise VehicleError(
             f"takeoff did not reach {altitude_m} m within {timeout_s:.1f} s", code="takeoff_timeout"
         )
@@ -263,17 +280,43 @@ class SimBackend:
             return (self.p[0], self.p[1], self.p[2])
 
     # ------------------------------------------------------------------ physics
+    def flight_clock(self) -> FlightClock:
+        """The clock the flight worker watches this vehicle on (module docstring)."""
+        return VehicleClock(self) if self.lockstep else HostClock(self.time_scale)
+
+    def vehicle_time(self) -> float:
+        with self._lock:
+            return self.t
+
+    def advance(self, seconds: float) -> None:
+        """Lockstep: fly ``seconds`` of simulated time (whole steps) in the caller's thread,
+        then wait until the pace (``time_scale``) allows it. Behind the pace (after the
+        caller was late) it does not wait: the flight keeps its wall-clock length."""
+        if not self.lockstep:
+            raise VehicleError(
+                "advance() is for a simulator in lockstep; this one steps on its own thread",
+                fix="create it with SimBackend(lockstep=True), or let its thread fly",
+                code="sim_not_lockstep",
+            )
+        for _ in range(max(1, round(seconds / DT_S))):
+            with self._lock:
+                self._step()
+        time.sleep(self._lag())
+
+    def _lag(self) -> float:
+        """Wall seconds the simulated time is ahead of its pace (0 when behind or unpaced)."""
+        if self._pace0 is None:
+            self._pace0 = (time.monotonic(), self.t)
+        wall0, sim0 = self._pace0
+        return max((self.t - sim0) / self.time_scale - (time.monotonic() - wall0), 0.0)
+
     def _run(self) -> None:
-        wall0 = time.monotonic()
-        sim0 = self.t
         while not self._stop.is_set():
             with self._lock:
                 for _ in range(5):
                     self._step()
-                sim_elapsed = self.t - sim0
-            lag = sim_elapsed / self.time_scale - (time.monotonic() - wall0)
-            # unpaced (lag < 0 always): sleep(0) still hands the GIL to the flight worker
-            time.sleep(max(lag, 0.0))
+            # unpaced (no lag, ever): sleep(0) still hands the GIL to the flight worker
+            time.sleep(self._lag())
 
     def _step(self) -> None:
         v = self._plan.mission.vehicle if self._plan is not None else None

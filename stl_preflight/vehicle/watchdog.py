@@ -1,8 +1,11 @@
-"""In-flight watchdog: telemetry freshness and the geofence, on the host's own clock.
+"""In-flight watchdog: telemetry freshness and the geofence, on the flight's clock.
 
 It never trusts the link library to notice a dead link (cflib 0.1.34 can deadlock when
-a UDP peer's port closes during a send): the runner feeds it the host time of the newest
-sample, and it escalates
+a UDP peer's port closes during a send): the runner feeds it each sample with the time
+it counts from and ticks it with the current time, both on the flight's clock
+(``vehicle.clock``: the host's monotonic clock and the sample's arrival for a vehicle
+over a link; simulated time for the built-in sim, which moves only when the runner has
+judged what came before), and it escalates
 
     fresh ──(age > timeout_s)──▶ HOLD ──(still stale hold_s later)──▶ LAND
 
@@ -29,15 +32,16 @@ class Watchdog:
     margin_m: float = 0.3
     state: Literal["ok", "hold", "land"] = "ok"
     events: list[str] = field(default_factory=list)
-    _last_host_s: float | None = None
+    _last_s: float | None = None
     _hold_since: float | None = None
 
     def arm(self, now_s: float) -> None:
         """Start watching (the first sample is due within ``timeout_s`` of now)."""
-        self._last_host_s = now_s
+        self._last_s = now_s
 
-    def sample(self, s: TelemetrySample) -> Action | None:
-        self._last_host_s = max(self._last_host_s or s.host_time_s, s.host_time_s)
+    def sample(self, s: TelemetrySample, at_s: float) -> Action | None:
+        """A sample that counts from ``at_s`` (the flight clock's ``stamp``)."""
+        self._last_s = at_s if self._last_s is None else max(self._last_s, at_s)
         if (
             self.fence is not None
             and self.state != "land"
@@ -51,9 +55,9 @@ class Watchdog:
         return None
 
     def tick(self, now_s: float) -> Action | None:
-        if self._last_host_s is None:
+        if self._last_s is None:
             return None
-        age = now_s - self._last_host_s
+        age = now_s - self._last_s
         if self.state == "ok" and age > self.timeout_s:
             self.state = "hold"
             self._hold_since = now_s

@@ -41,7 +41,7 @@ def test_watchdog_escalates_hold_then_land_and_guards_the_fence() -> None:
         timeout_s=1.0, hold_s=0.5, fence=Geofence(x=(0, 4), y=(0, 4), z=(0, 1.5)), margin_m=0.3
     )
     wd.arm(0.0)
-    assert wd.sample(TelemetrySample(0.5, 0.5, 1, 1, 0.5)) is None
+    assert wd.sample(TelemetrySample(0.5, 0.5, 1, 1, 0.5), 0.5) is None
     assert wd.tick(1.4) is None
     assert wd.tick(1.6) == "hold"
     assert wd.tick(1.9) is None
@@ -51,7 +51,7 @@ def test_watchdog_escalates_hold_then_land_and_guards_the_fence() -> None:
         timeout_s=1.0, hold_s=0.5, fence=Geofence(x=(0, 4), y=(0, 4), z=(0, 1.5)), margin_m=0.3
     )
     assert (
-        wd2.sample(TelemetrySample(0.0, 0.0, 4.4, 1, 0.5)) == "land"
+        wd2.sample(TelemetrySample(0.0, 0.0, 4.4, 1, 0.5), 0.0) == "land"
         and "geofence breach" in wd2.events[0]
     )
 
