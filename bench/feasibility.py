@@ -16,6 +16,13 @@ check, which naive does not do: its share of ours' warm time is the ``joint`` co
 
     .venv/bin/python bench/feasibility.py [--quick] [--naive-budget-s S] [--cases a,b]
     .venv/bin/python bench/feasibility.py --wind [--quick] [--cases a,b]
+    .venv/bin/python bench/feasibility.py --only warm [--quick] [--cases a,b] [--repeat N]
+
+``--only warm``: ours' warm time only (no cold runs, no naive, no edit, nothing written):
+each case compiled once, then checked ``--repeat`` times (default 5) with the result
+cache cleared before each; prints the median, min and max of the call and of its joint
+check, and the verdict. For quick before/after comparisons of ours (two checkouts, same
+minute: ``PYTHONPATH`` picks the code).
 
 ``--wind``: the cost of the disturbance instead — ours' warm time on each case as it is
 (calm) and with ``vehicle.disturbance`` set (``WIND``: the bound per case), side by side,
@@ -414,6 +421,31 @@ def warm_ours(
     return time.perf_counter() - t, verdicts
 
 
+def warm_only(case_names: list[str], quick: bool, repeat: int) -> None:
+    """``--only warm``: ours' warm call and joint check, ``repeat`` times per case."""
+    if repeat < 1:
+        raise SystemExit(f"--repeat must be at least 1 (got {repeat})")
+    head = ("case", "warm median", "min", "max", "joint median", "min", "max")
+    print("{:<11} {:>11} {:>6} {:>6} {:>12} {:>6} {:>6}  verdict".format(*head))
+    with tempfile.TemporaryDirectory() as d:
+        data = Path(d)
+        for case in case_names:
+            settings = make_settings(data, quick)
+            ours(case, settings, None)  # compile
+            calls, joints, verdicts = [], [], set()
+            for i in range(repeat):
+                reach_cache.clear_memory()
+                store = Store(data / f"warm-{case}-{i}.sqlite3")
+                t = time.perf_counter()
+                ours(case, settings, store)
+                calls.append(time.perf_counter() - t)
+                joints.append(float(LAST["timings"].get("joint_s", 0.0)))
+                verdicts.add(LAST["verdict"])
+            c, j = np.array(calls), np.array(joints)
+            print(f"{case:<11} {np.median(c):>10.3f}s {c.min():>5.2f}s {c.max():>5.2f}s "
+                  f"{np.median(j):>11.3f}s {j.min():>5.2f}s {j.max():>5.2f}s  {', '.join(sorted(verdicts))}")  # fmt: skip
+
+
 def wind_costs(case_names: list[str], quick: bool) -> None:
     """``--wind``: warm time calm vs with the case's disturbance bound (module docstring)."""
     rows = []
@@ -485,9 +517,14 @@ def main() -> None:
     ap.add_argument("--data")
     ap.add_argument("--cases", default="school-bus,corridor,half-plane,4d")
     ap.add_argument("--wind", action="store_true", help="warm time calm vs with a disturbance")
+    ap.add_argument("--only", choices=["warm"], help="warm: ours' warm time only (docstring)")
+    ap.add_argument("--repeat", type=int, default=5, help="--only warm: timed runs per case")
     args = ap.parse_args()
     if args.wind:
         wind_costs(args.cases.split(","), args.quick)
+        return
+    if args.only == "warm":
+        warm_only(args.cases.split(","), args.quick, args.repeat)
         return
     budget = args.naive_budget_s
     if budget is None:

@@ -121,7 +121,8 @@ class Settings:
     max_plan_variables: int = 100_000  # estimated MILP size refused beyond this (plan/budget.py)
     min_robustness_margin: float = 0.05
     solver_threads: int = (
-        0  # 0: the solver's default (HiGHS races two 1-thread feasibility solves); 1: one thread
+        0  # 0: the solver's default (HiGHS races two 1-thread feasibility solves; the joint
+        # check solves the plain one alone, plan/joint.py); 1: one thread
     )
     plan_mip_gap: float = 1e-3  # relative MIP gap at which the planner stops improving
     # execution

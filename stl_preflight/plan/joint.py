@@ -23,6 +23,17 @@ path constraints give away, is ``unknown``, never ``infeasible``. A nonlinear pr
 planned on an inner approximation cannot prove infeasibility either (``unknown``).
 Infeasible means: on the planning grid (the mission's steps, inputs held per step, exact
 discretised dynamics, horizon = the end of the flight).
+
+**One solve, one thread.** Every solve here is a feasibility solve (zero objective, first
+feasible point or a proof of none). With ``solver_threads`` at its default (0) the planner
+races two single-thread HiGHS variants (:mod:`.solve`: the plain model and "fewest
+literals"); the joint check solves the plain one only (``JOINT_THREADS``). Measured on the
+joint models of the bundled missions and of the joint-check tests (28 distinct models, one
+thread each, same minute): the nudged variant was never faster by more than 0.03 s and
+often 1.5-3x slower (corridor 0.43 vs 0.73 s, half-plane 0.36 vs 0.73 s), so its thread
+bought nothing and, on two cores shared with other work, halved the plain solve's share of
+the machine (corridor's joint check 0.6-1.0 s raced, 0.4-0.5 s alone). An explicit
+``solver_threads`` (1, or n > 1 for HiGHS' own parallel search) is passed on unchanged.
 """
 
 from __future__ import annotations
@@ -48,6 +59,10 @@ from stl_preflight.stl.ast import Spec
 from stl_preflight.stl.decompose import Decomposition
 from stl_preflight.stl.printer import to_spec_dict
 from stl_preflight.store import Store
+
+#: the thread count of the joint check's solves when ``solver_threads`` is 0 (the default):
+#: one plain single-thread solve instead of the race (see the module docstring)
+JOINT_THREADS = 1
 
 
 def _raw(spec: Spec | Mapping[str, Any] | str, parsed: Spec) -> dict[str, Any]:
@@ -98,7 +113,7 @@ def joint_feasibility(
             solver="highs",
             time_limit_s=max(limit, 0.05),
             mip_gap=settings.plan_mip_gap,
-            threads=settings.solver_threads,
+            threads=settings.solver_threads or JOINT_THREADS,
         )
         solves += 1
         last[:] = [rep]
