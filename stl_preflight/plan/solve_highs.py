@@ -196,8 +196,28 @@ def solve_highs(
         first_solution=first_solution,
     )
     _subscribe(h, model, t0, on_incumbent)
-    h.run()
+    _run_released(h)
     return _outcome(h, model, t0)
+
+
+def _run_released(h: Any) -> None:
+    """Run ``h``, then shut down the task scheduler HiGHS started for this thread.
+
+    HiGHS keeps one task scheduler per calling thread, started by the thread's first solve
+    with that solve's ``threads`` (0: HiGHS' automatic count). A later solve on the same
+    thread asking for another count fails at once ("Option 'threads' is set to 1 but the
+    scheduler has already been initialized to use 2 threads", ``kError``): in a server whose
+    pooled threads run plans (``threads=0``) and joint checks (``threads=1``) one after
+    another, a check would end "unknown (error)" for no reason of its own. Releasing the
+    scheduler after each solve lets every solve start with the count it asked for (the cost
+    is starting its worker threads again: about a millisecond).
+    """
+    import highspy
+
+    try:
+        h.run()
+    finally:
+        highspy.Highs.resetThreadScheduler(False)
 
 
 def race_highs(
@@ -218,7 +238,6 @@ def race_highs(
     so the caller's own solver threads are untouched); incumbent reports are handed to
     ``on_incumbent`` on the calling thread (an MCP progress bridge must run there).
     """
-    import highspy
 
     t0 = time.perf_counter()
     hs = [
@@ -247,12 +266,9 @@ def race_highs(
 
     def racer(i: int) -> None:
         try:
-            hs[i].run()
+            _run_released(hs[i])
         finally:
-            try:
-                highspy.Highs.resetThreadScheduler(False)  # as highspy's own threaded solve
-            finally:
-                events.put(("done", i, 0.0, 0.0, ""))
+            events.put(("done", i, 0.0, 0.0, ""))
 
     threads_ = [threading.Thread(target=racer, args=(i,), daemon=True) for i in range(len(hs))]
     for th in threads_:

@@ -98,6 +98,17 @@ def test_race_leaves_the_callers_solver_threads_alone() -> None:
     assert rep.outcome.objective == pytest.approx(before.objective, rel=1e-3)
 
 
+def test_solves_with_different_thread_counts_on_one_thread() -> None:
+    # HiGHS' scheduler for a thread is started by its first solve; a later solve on the
+    # same thread with another ``threads`` used to fail at once (kError: a server thread
+    # that had planned with threads=0 turned its next joint check, threads=1, into
+    # "unknown (error)"). Every count in turn, on this thread: each is solved.
+    model = build_problem([("s", _reach(12))], _mission(), objective="min_effort").model
+    outs = [solve_highs(model, time_limit_s=30, mip_gap=1e-4, threads=n) for n in (0, 1, 2, 1, 0)]
+    assert [o.status for o in outs] == ["optimal"] * 5
+    assert all(o.objective == pytest.approx(outs[0].objective, rel=1e-3) for o in outs)
+
+
 def test_a_failed_race_falls_back_to_one_solve(monkeypatch: pytest.MonkeyPatch) -> None:
     import dataclasses
 
