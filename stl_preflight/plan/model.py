@@ -70,6 +70,20 @@ class MilpModel:
         col_hi[cols] = hi
         return _replace(self, col_lo=col_lo, col_hi=col_hi)
 
+    def with_rows(
+        self, lo: Array, hi: Array, a_row: IntArray, a_col: IntArray, a_val: Array
+    ) -> MilpModel:
+        """This model with rows ``lo <= A' x <= hi`` appended (``a_row`` counts from 0 for
+        the first new row): a restriction, so each of its points is one of this model's."""
+        return _replace(
+            self,
+            row_lo=np.concatenate([self.row_lo, np.asarray(lo, dtype=float)]),
+            row_hi=np.concatenate([self.row_hi, np.asarray(hi, dtype=float)]),
+            a_row=np.concatenate([self.a_row, np.asarray(a_row, dtype=np.int64) + self.num_rows]),
+            a_col=np.concatenate([self.a_col, np.asarray(a_col, dtype=np.int64)]),
+            a_val=np.concatenate([self.a_val, np.asarray(a_val, dtype=float)]),
+        )
+
     def residual(self, x: Array) -> float:
         """The largest bound or row violation of ``x`` (0 for a feasible point)."""
         ax = np.zeros(self.num_rows)

@@ -26,13 +26,18 @@ from stl_preflight.contracts.plan_record import PlanRecord
 from stl_preflight.mission.model import Mission
 from stl_preflight.mission.pathcheck import ACCEPT_TOL, check_path
 from stl_preflight.plan.budget import BuildClock
+from stl_preflight.plan.guide import guide_start
 from stl_preflight.plan.problem import PlanProblem, build_problem
 from stl_preflight.plan.solve import SolveReport, solve_model
 from stl_preflight.progress import ProgressFn
-from stl_preflight.stl.ast import Formula, Spec, TimeUnit
+from stl_preflight.stl.ast import And, Formula, Spec, TimeUnit
 from stl_preflight.stl.continuous import Trajectory
 
 Array = NDArray[np.float64]
+
+#: the guide's restricted solves (:mod:`.guide`) get at most this share of the time limit,
+#: and at most this many seconds: a failed guide costs little of the search's time
+GUIDE_SHARE, GUIDE_MAX_S = 0.1, 1.0
 
 
 @dataclass(frozen=True)
@@ -116,6 +121,7 @@ def plan_pieces(
     max_variables: int | None = None,
     improve_s: float | None = None,
     start_from: Sequence[Sequence[Mapping[str, Any]]] = (),
+    guide: bool = True,
 ) -> Attempt:
     """Plan "every piece holds" and verify the plan on ``check`` (see the module docstring).
 
@@ -126,7 +132,9 @@ def plan_pieces(
     seconds of improvement after the first plan (:func:`.solve.solve_model`; ``None``:
     until the optimum is proven). ``start_from``: the waypoints of stored plans of the same
     spec and mission, newest first; the first that completes to a feasible point of this
-    model (:func:`.warmstart.complete`) replaces phase 1.
+    model (:func:`.warmstart.complete`) replaces phase 1. ``guide``: without a stored plan,
+    try a first plan from a 2-D guide path (:mod:`.guide`: at the robustness bound it is
+    the optimum; else it replaces phase 1).
     """
     t0 = time.perf_counter()
     if steps is None:
@@ -145,6 +153,16 @@ def plan_pieces(
     used, start = _stored_start(
         problem, start_from, time_limit_s - (time.perf_counter() - t0), threads
     )
+    if start is None and guide:
+        start = guide_start(
+            problem,
+            And(tuple(f for _, f in pieces)) if len(pieces) != 1 else pieces[0][1],
+            mission,
+            time_unit=time_unit,
+            mip_gap=mip_gap,
+            time_limit_s=min(GUIDE_SHARE * time_limit_s, GUIDE_MAX_S),
+            threads=threads,
+        )
     build_s = time.perf_counter() - t0
     report = solve_model(
         problem.model,

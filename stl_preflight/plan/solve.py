@@ -21,9 +21,11 @@ the bundled missions HiGHS' gap stays near 100 % for 30 s while the incumbent is
 good). So the tool gives phase 2 (and the robustness probe) at most ``improve_s`` seconds
 after the first plan; ``None`` improves until the optimum is proven (within ``mip_gap``)
 or ``time_limit_s`` runs out. A known feasible point (``start``: a stored plan of the
-same spec completed on this model, :mod:`.warmstart`) replaces phase 1 and is phase 2's
-MIP start; the solver never sees it as more than a candidate, and ``infeasible`` is only
-ever the solver's own proof.
+same spec completed on this model, :mod:`.warmstart`, or the guide's point, :mod:`.guide`)
+replaces phase 1 and is phase 2's MIP start; when it already has the robustness column at
+its upper bound (within the gap) it is the proven optimum and nothing is solved. The
+solver never sees it as more than a candidate, and ``infeasible`` is only ever the
+solver's own proof.
 
 ``solver``: ``"highs"`` (default backend), ``"gurobi"`` (needs ``gurobipy`` with a full
 licence; a size-limited licence — the pip one refuses models over ~2000 variables or
@@ -189,7 +191,7 @@ def solve_model(
         return time_limit_s - (time.perf_counter() - t0)
 
     if maximize_col is not None:  # not cut by improve_s: a plan here is the proven optimum
-        probed = _probe(model, maximize_col, mip_gap, 0.25 * left(), find, say, phases)
+        probed = _probe(model, maximize_col, mip_gap, 0.25 * left(), find, say, phases, start)
         if probed is not None:
             return SolveReport(probed, name, tuple(phases), tuple(notes))
     if start is not None:
@@ -287,6 +289,17 @@ def _gap(objective: float, bound: float | None, sense: int) -> float | None:
     return max(diff, 0.0) / max(abs(objective), 1e-9)
 
 
+def probe_level(model: MilpModel, col: int, mip_gap: float) -> float | None:
+    """The least value of column ``col`` that counts as its upper bound ``hi`` within the
+    gap: ``hi − tol/2``, ``tol = max(mip_gap·|hi|, 1e-4)`` (:func:`_probe`); ``None`` when
+    the column has no finite upper bound above its lower one."""
+    hi = float(model.col_hi[col])
+    if not np.isfinite(hi) or hi <= float(model.col_lo[col]):
+        return None
+    tol = max(mip_gap * abs(hi), 1e-4)
+    return max(hi - 0.5 * tol, float(model.col_lo[col]))
+
+
 def _probe(
     model: MilpModel,
     col: int,
@@ -295,6 +308,7 @@ def _probe(
     find: Callable[..., SolveOutcome],
     say: Callable[[float, str], None],
     phases: list[SolveOutcome],
+    start: NDArray[np.float64] | None = None,
 ) -> SolveOutcome | None:
     """Maximise column ``col`` by a feasibility solve at its upper bound, if that works.
 
@@ -310,30 +324,42 @@ def _probe(
     or ran out of time): the caller goes on with phase 1 and phase 2 (:func:`_bisect`).
     """
     t0 = time.perf_counter()
+    lo = probe_level(model, col, mip_gap)
+    if lo is None:
+        return None
     hi = float(model.col_hi[col])
-    if not np.isfinite(hi) or hi <= float(model.col_lo[col]):
-        return None
-    tol = max(mip_gap * abs(hi), 1e-4)
-    zero = model.with_cost(np.zeros(model.num_cols))
-    cols = np.array([col], dtype=np.int64)
-    lo = max(hi - 0.5 * tol, float(model.col_lo[col]))
-    trial = zero.with_col_bounds(cols, np.array([lo]), np.array([hi]))
-    say(0.0, f"probing robustness {hi:.4g} (its upper bound)")
-    probe = find(trial, limit)
-    phases.append(probe)
-    if probe.x is None:
-        return None
-    obj = float(model.cost @ probe.x + model.offset)
-    say(
-        time.perf_counter() - t0,
-        f"robustness {probe.x[col]:.4g} reaches the bound {hi:.4g}",
-    )
+    if start is not None and float(start[col]) >= lo:  # a known plan already at the bound
+        x = np.asarray(start, dtype=float)
+        probe = SolveOutcome(
+            status="feasible",
+            x=x,
+            objective=0.0,
+            bound=None,
+            gap=None,
+            nodes=0,
+            time_s=0.0,
+            solver="start",
+            raw_status="start at the bound",
+        )
+        phases.append(probe)
+    else:
+        zero = model.with_cost(np.zeros(model.num_cols))
+        cols = np.array([col], dtype=np.int64)
+        trial = zero.with_col_bounds(cols, np.array([lo]), np.array([hi]))
+        say(0.0, f"probing robustness {hi:.4g} (its upper bound)")
+        probe = find(trial, limit)
+        phases.append(probe)
+        if probe.x is None:
+            return None
+        x = probe.x
+    obj = float(model.cost @ x + model.offset)
+    say(time.perf_counter() - t0, f"robustness {x[col]:.4g} reaches the bound {hi:.4g}")
     return _replace(
         probe,
         status="optimal",
         objective=obj,
         bound=float(model.cost[col]) * hi,
-        gap=(hi - float(probe.x[col])) / max(abs(hi), 1e-9),
+        gap=(hi - float(x[col])) / max(abs(hi), 1e-9),
     )
 
 
