@@ -14,6 +14,10 @@ Cases: stlpy's six benchmark scenarios rewritten as our missions
   predicate and step, M = 1000) of the same problem (our exact ZOH matrices, the same
   bounds, margin and objective ``max ρ``), built with gurobipy, written to MPS with
   ``model.write`` (writing needs no licence) and solved by HiGHS — solve seconds only;
+  Where our planner's answer is not a plan (``*``: stepping-stones, whose stones are
+  disjoint, so no continuous path stays on them while stlpy plans the samples only), a
+  footnote gives our encoding of stlpy's samples-only problem (``build_problem(relaxed=
+  True)``, max robustness, HiGHS) and its ratio: the like-for-like encoding comparison;
 * ``stlpy+Gurobi``: the same gurobipy model optimised, where the pip licence admits it
   (<= 2000 variables and constraints), else ``n/a``;
 * ``levels``: our planner (objective ``min_effort``, the tool's default, or
@@ -61,6 +65,7 @@ from stl_preflight.mission.model import Mission  # noqa: E402
 from stl_preflight.mission.resolve import parse_for_mission  # noqa: E402
 from stl_preflight.plan.planner import plan_pieces, planning_steps  # noqa: E402
 from stl_preflight.plan.problem import build_problem  # noqa: E402
+from stl_preflight.plan.solve import solve_model  # noqa: E402
 from stl_preflight.stl.decompose import decompose  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "bench"))  # bench/_support, also when imported from elsewhere
@@ -197,6 +202,38 @@ def ours(
         "variables": last.problem.model.num_cols,
         "constraints": last.problem.model.num_rows,
     }
+
+
+def ours_samples(m: Mission, spec: dict[str, Any], limit: float, repeat: int) -> dict[str, Any]:
+    """Our encoding of stlpy's own problem: requirements at the samples only
+    (``build_problem(relaxed=True)``), max robustness, HiGHS, two phases (no guide, no
+    verify: the samples-only plan need not hold on the continuous path). Where the planner's
+    answer differs from stlpy's (stepping-stones: its stones are disjoint, so no
+    continuous path stays on them) this is the like-for-like encoding comparison."""
+    parsed = parse_for_mission(spec, m)
+    times, rep = [], None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        prob = build_problem(
+            [("s", parsed.formula)],
+            m,
+            time_unit=parsed.time_unit,
+            objective="max_robustness",
+            margin=MARGIN,
+            steps=planning_steps(m),
+            relaxed=True,
+        )
+        rep = solve_model(
+            prob.model,
+            solver="highs",
+            time_limit_s=limit,
+            mip_gap=1e-4,
+            threads=0,
+            maximize_col=prob.r_col,
+        )
+        times.append(time.perf_counter() - t0)
+    assert rep is not None
+    return {"time_s": best(times), "status": rep.outcome.status, "objective": rep.outcome.objective}
 
 
 def _stlpy_model(m: Mission, spec: dict[str, Any], level: int | None) -> tuple[Any, float]:
@@ -354,6 +391,8 @@ def main(argv: list[str] | None = None) -> int:
         }
         if not args.no_stlpy:
             row["stlpy"] = stlpy_columns(m, spec, args.time_limit, args.repeat)
+            if row["ours"]["status"] not in ("optimal", "feasible"):
+                row["ours_samples"] = ours_samples(m, spec, args.time_limit, args.repeat)
         if not args.no_levels:
             obj = args.levels_objective
             row["levels"] = {"original": ours(m, spec, obj, None, args.time_limit, args.repeat)}
@@ -373,8 +412,9 @@ def main(argv: list[str] | None = None) -> int:
         lv = r.get("levels", {})
         lt = {k: v["time_s"] for k, v in lv.items()}
         bestl = min((lt[k] for k in ("L0", "L1", "L2") if k in lt), default=None)
+        flag = "" if r["ours"]["status"] in ("optimal", "feasible") else "*"
         lines.append(
-            f"{r['case']:16s} {fmt(o):>7s} {fmt(sh):>12s} {ratio(sh, o):>7s} {fmt(sg):>13s} {ratio(o, sg):>8s} | "
+            f"{r['case']:16s} {fmt(o) + flag:>7s} {fmt(sh):>12s} {ratio(sh, o):>7s} {fmt(sg):>13s} {ratio(o, sg):>8s} | "
             f"{fmt(lt.get('original')):>6s} {fmt(lt.get('L0')):>6s} {fmt(lt.get('L1')):>6s} {fmt(lt.get('L2')):>6s} "
             f"{ratio(lt.get('original'), lt.get('L1')):>7s} {ratio(lt.get('original'), bestl):>9s}"
         )
@@ -390,6 +430,14 @@ def main(argv: list[str] | None = None) -> int:
                 f"{r['case']:16s} {fmt(t['original']):>7s} {fmt(t['L0']):>7s} {fmt(t['L1']):>7s} "
                 f"{fmt(t['L2']):>7s} {ratio(t['original'], t['L1']):>8s} "
                 f"{sl['original']['binaries']:>5d}/{sl['L1']['binaries']:<6d}"
+            )
+    for r in rows:
+        if "ours_samples" in r:
+            sm, sh = r["ours_samples"], r["stlpy"].get("highs", {}).get("time_s")
+            lines.append(
+                f"* {r['case']}: ours is {r['ours']['status']} on the continuous path (stlpy plans "
+                f"the samples only); our encoding of stlpy's samples-only problem: "
+                f"{fmt(sm['time_s'])} s ({sm['status']}), ratio {ratio(sh, sm['time_s'])}"
             )
     table = "\n".join(lines)
     if args.conversation_only:
