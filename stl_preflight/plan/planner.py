@@ -53,6 +53,8 @@ class Attempt:
     verified: bool
     #: which of ``plan_pieces``' ``start_from`` plans it started from (None: it searched)
     started_from: int | None = None
+    #: whether its first plan came from the 2-D guide path (:mod:`.guide`)
+    guided: bool = False
 
     @property
     def status(self) -> str:
@@ -153,6 +155,7 @@ def plan_pieces(
     used, start = _stored_start(
         problem, start_from, time_limit_s - (time.perf_counter() - t0), threads
     )
+    guided = False
     if start is None and guide:
         start = guide_start(
             problem,
@@ -163,6 +166,7 @@ def plan_pieces(
             time_limit_s=min(GUIDE_SHARE * time_limit_s, GUIDE_MAX_S),
             threads=threads,
         )
+        guided = start is not None
     build_s = time.perf_counter() - t0
     report = solve_model(
         problem.model,
@@ -183,7 +187,7 @@ def plan_pieces(
     if x is not None:
         rho, map_rho = verify(problem, x, check, mission, time_unit)
         ok = rho >= -ACCEPT_TOL and (map_rho is None or map_rho >= -ACCEPT_TOL)
-    return Attempt(problem, report, build_s, x, rho, map_rho, ok, used)
+    return Attempt(problem, report, build_s, x, rho, map_rho, ok, used, guided)
 
 
 def _stored_start(
@@ -309,7 +313,9 @@ def solver_stats(attempt: Attempt) -> dict[str, Any]:
         "binaries": m.num_binaries,
         "constraints": m.num_rows,
         "nonzeros": m.nnz,
-        "notes": list(rep.notes) + list(attempt.problem.notes),
+        "notes": list(rep.notes)
+        + (["first plan from the 2-D guide path (plan/guide.py)"] if attempt.guided else [])
+        + list(attempt.problem.notes),
     }
 
 

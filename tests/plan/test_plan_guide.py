@@ -23,7 +23,7 @@ from stl_preflight.mission.resolve import parse_for_mission
 from stl_preflight.plan import guide as guide_mod
 from stl_preflight.plan.guide import guide_start, layout, timed
 from stl_preflight.plan.model import MilpModel
-from stl_preflight.plan.planner import plan_pieces
+from stl_preflight.plan.planner import plan_pieces, solver_stats
 from stl_preflight.plan.problem import build_problem
 from stl_preflight.plan.solve import probe_level, solve_model
 
@@ -135,6 +135,8 @@ def test_planner_with_the_guide_is_verified_and_no_worse(objective: str) -> None
     a, b = with_guide.report.outcome.objective, without.report.outcome.objective
     assert a is not None and b is not None
     assert a <= b + 1e-4 * max(abs(b), 1.0) + 1e-6  # both minimise; within the gap
+    assert with_guide.guided and not without.guided
+    assert any("guide" in n for n in solver_stats(with_guide)["notes"])
     if objective == "max_robustness":
         assert with_guide.report.phases[0].raw_status == "start at the bound"
 
@@ -153,7 +155,7 @@ def test_rows_that_cut_off_every_plan_give_none_and_the_same_plan(
     assert _start(parsed, prob, mission) is None
     att = _plan(sc, "max_robustness", True)
     ref = _plan(sc, "max_robustness", False)
-    assert att.verified and ref.verified
+    assert att.verified and ref.verified and not att.guided
     assert att.report.outcome.objective == pytest.approx(ref.report.outcome.objective, abs=1e-4)
 
 
