@@ -33,10 +33,17 @@ from _support import scenarios
 KW: dict[str, Any] = {"solver": "highs", "time_limit_s": 30.0, "mip_gap": 1e-4, "threads": 0}
 
 
-def _setup(sc: scenarios.Scenario, objective: str = "max_robustness") -> tuple[Any, Any, Any]:
+def _setup(
+    sc: scenarios.Scenario, objective: str = "max_robustness", substeps: int = 1
+) -> tuple[Any, Any, Any]:
     parsed = parse_for_mission(sc.spec, sc.mission)
     prob = build_problem(
-        [("s", parsed.formula)], sc.mission, objective=objective, margin=0.05, steps=sc.horizon
+        [("s", parsed.formula)],
+        sc.mission,
+        objective=objective,
+        margin=0.05,
+        steps=sc.horizon,
+        substeps=substeps,
     )
     return parsed, prob, sc.mission
 
@@ -111,8 +118,10 @@ def test_shapes_the_guide_does_not_read_give_none(formula: str) -> None:
     assert _start(parsed, prob, sc.mission) is None
 
 
-def test_narrow_passage_guide_is_a_feasible_point_at_the_bound() -> None:
-    parsed, prob, mission = _setup(scenarios.narrow_passage())
+@pytest.mark.parametrize(("role", "substeps"), [("area", 1), ("obstacle", 2)])
+def test_narrow_passage_guide_is_a_feasible_point_at_the_bound(role: str, substeps: int) -> None:
+    # "obstacle": map hazards (avoided between samples too); substeps 2: a finer grid
+    parsed, prob, mission = _setup(scenarios.narrow_passage(obstacle_role=role), substeps=substeps)
     x = _start(parsed, prob, mission)
     assert x is not None
     assert prob.model.residual(x) <= ACCEPT_TOL
