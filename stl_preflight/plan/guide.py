@@ -1,7 +1,7 @@
 """A first plan from a 2-D guide path: which side of each obstacle, at every step.
 
 The hard part of a reach-avoid MILP is combinatorial: at every step, which face of each
-obstacle the vehicle is beyond (narrow-passage: 468 binaries). The geometry already
+obstacle the vehicle is beyond (narrow-passage: 452 binaries). The geometry already
 answers it for one good plan: the exact shortest path from the start to the targets
 among the obstacles grown by a clearance ``ρ`` (:mod:`.visibility`), flown along a
 trapezoidal speed profile within the vehicle's limits, is at a known point ``p_k`` at
