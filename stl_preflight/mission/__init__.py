@@ -2,7 +2,9 @@
 
 ``load_mission(ref)`` (bundled name, path, text, dict), ``region_formulas(mission)``,
 ``parse_for_mission(spec, mission)``, ``lint(spec, mission)``; drawing lives in
-:mod:`stl_preflight.mission.draw` (imported on first use: it needs matplotlib).
+:mod:`stl_preflight.mission.draw` (imported on first use: it needs matplotlib);
+:mod:`stl_preflight.mission.visibility` is the visibility-graph shortest path that the exact
+reach verdicts and the planner's guide share.
 """
 
 from __future__ import annotations

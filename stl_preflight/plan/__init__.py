@@ -15,6 +15,8 @@ Modules in pipeline order (one ``plan_mission`` call runs them top to bottom):
   robustness ceilings, ``nonlinear`` inner polygons of quadratic predicates
 * ``budget``       the MILP's size, estimated before anything is allocated
 * ``model``        the MILP container (``A x`` rows, column bounds, integrality)
+* ``guide``        a first plan from a 2-D guide path (``visibility``: the exact shortest
+  path among the obstacle boxes) that fixes each step's obstacle face: a checked MIP start
 * ``solve``        solver choice and the two-phase solve; ``solve_highs``, ``solve_gurobi``
   the backends; ``solution`` what a solve returns
 * ``pictures``     PNGs of planned trajectories on the map

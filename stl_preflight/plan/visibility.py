@@ -8,19 +8,20 @@ blocked when it meets a box's open interior (Liang–Barsky clipping against the
 shrunk by :data:`TOUCH`: a segment along a face, or through a corner, is free). Corners
 outside the workspace or inside another box are not vertices of the free space.
 
-``reach/paths.py`` computes the same length for reach verdicts over general convex
-polygons; ``plan`` may not import ``reach`` (the layer rule), and the planner needs the
-polyline itself, on boxes only, so this is the small box-only version.
+The graph search is :func:`stl_preflight.mission.visibility.shortest_tree`, shared with
+``reach/paths.py`` (exact reach verdicts over convex polygons); what is box-specific here
+is the segment test, the corners and the last leg to a target box.
 """
 
 from __future__ import annotations
 
-import heapq
 import math
 from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import NDArray
+
+from stl_preflight.mission.visibility import shortest_tree
 
 Box = tuple[float, float, float, float]  # xmin, xmax, ymin, ymax
 Array = NDArray[np.float64]
@@ -75,21 +76,7 @@ def shortest_polyline(
             in_ws = workspace[0] <= v[0] <= workspace[1] and workspace[2] <= v[1] <= workspace[3]
             if in_ws and not any(_inside(v, o) for o in boxes):
                 nodes.append(v)
-    dist = [math.inf] * len(nodes)
-    prev = [-1] * len(nodes)
-    dist[0] = 0.0
-    heap = [(0.0, 0)]
-    while heap:
-        du, u = heapq.heappop(heap)
-        if du > dist[u]:
-            continue
-        for w in range(len(nodes)):
-            if w == u:
-                continue
-            nd = du + float(np.hypot(*(nodes[w] - nodes[u])))
-            if nd < dist[w] and _free(nodes[u], nodes[w], boxes):
-                dist[w], prev[w] = nd, u
-                heapq.heappush(heap, (nd, w))
+    dist, prev = shortest_tree(np.array(nodes), lambda u, w: _free(nodes[u], nodes[w], boxes))
     best, end, last = math.inf, None, -1
     for t in targets:
         for u, du in enumerate(dist):
@@ -104,6 +91,6 @@ def shortest_polyline(
     chain = [end]
     while last != -1:
         chain.append(nodes[last])
-        last = prev[last]
+        last = int(prev[last])
     out = [(float(p[0]), float(p[1])) for p in reversed(chain)]
     return [p for i, p in enumerate(out) if i == 0 or p != out[i - 1]]

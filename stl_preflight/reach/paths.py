@@ -45,12 +45,12 @@ feasibility is necessary only.
 
 from __future__ import annotations
 
-import heapq
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from stl_preflight.mission.visibility import shortest_tree
 from stl_preflight.reach.polygons import Convex, HalfPlane, convex_parts, degenerate, polygon
 from stl_preflight.stl.ast import And, Formula
 
@@ -149,20 +149,8 @@ def shortest(
             if domain.contains(v) and not any(p.contains(v, -1e-12) for p in obstacles):
                 verts.append(v)
     nodes = np.array(verts, dtype=float)
-    free = ~_blocked(nodes, nodes, obstacles)
-    length = np.hypot(*(nodes[None, :, :] - nodes[:, None, :]).transpose(2, 0, 1))
-    dist = np.full(len(nodes), math.inf)
-    dist[0] = 0.0
-    heap = [(0.0, 0)]
-    while heap:
-        du, u = heapq.heappop(heap)
-        if du > dist[u]:
-            continue
-        for w in np.nonzero(free[u])[0]:
-            nd = du + length[u, w]
-            if nd < dist[w]:
-                dist[w] = nd
-                heapq.heappush(heap, (nd, int(w)))
+    free = ~_blocked(nodes, nodes, obstacles)  # every pair at once: one vectorised test
+    dist, _ = shortest_tree(nodes, lambda u, w: bool(free[u, w]))
     best = math.inf
     reach = np.isfinite(dist)
     for t in targets:
