@@ -6,15 +6,17 @@ margins of ``stl_preflight.mission.wind``), then fly it ``--flights`` times on t
 
 * **within the bound**: gusts redrawn every second uniformly in the disc of radius
   ``vehicle.disturbance`` (m/s² for the double integrator: ``WIND_TAU_S = 1 s``), one seed
-  per flight. Every completed flight must satisfy the spec, and its horizontal tracking
+  per flight. Every flight must satisfy the spec, and its horizontal tracking
   error must stay within the loop's bound ``push_m``; otherwise the run exits with status 1.
-  A flight the telemetry watchdog aborts (the unpaced simulator starved of CPU) says
-  nothing about the wind: it is flown again once with the same seed, and counted
-  (``retried``).
+  Every flight must also complete: the simulator flies in lockstep with the flight worker
+  (``stl_preflight.vehicle.clock``), so a loaded machine cannot abort a flight through
+  stale telemetry, and an abort here is a failure, not noise (no reruns).
 * **above the bound**: gusts of ``--over`` times the bound (a handful of flights): reported
-  (how many still satisfy the spec, which IDs broke), not failed.
+  (how many still satisfy the spec, which IDs broke), not failed. The default, 10×, is
+  where the post-flight reports name violated IDs on every flight; at 4× the plans' margins
+  still hold (2026-12-22: 5 of 5 satisfied on each mission, tracking errors 0.15-0.59 m).
 
-    .venv/bin/python bench/wind.py [--flights 50] [--over 4] [--over-flights 5]
+    .venv/bin/python bench/wind.py [--flights 50] [--over 10] [--over-flights 5]
 
 prints a table and writes bench/results/wind.json.
 """
@@ -44,21 +46,13 @@ MISSIONS = ("corridor-windy", "half-plane-windy")
 
 
 def fly(plan_id: str, gusts: dict[str, Any], settings: Settings, store: Store) -> dict[str, Any]:
-    """One flight; a flight the watchdog aborted (stale telemetry on a loaded machine: the
-    unpaced simulator shares the CPU) is flown once more with the same seed, and counted."""
+    """One flight on the simulator (unpaced, in lockstep) and what its report says."""
     r = execute_on_drone(
         plan_id, "sim", confirm=True, settings=settings, store=store, disturbance=gusts
     )
-    retried = r.status != "completed"
-    first = {"status": r.status, "message": r.message, "events": list(r.events)}
-    if retried:
-        r = execute_on_drone(
-            plan_id, "sim", confirm=True, settings=settings, store=store, disturbance=gusts
-        )
     return {
-        "retried": retried,
-        "first": first if retried else None,
         "status": r.status,
+        "message": r.message if r.status != "completed" else None,
         "satisfied": bool(r.satisfied),
         "robustness": r.robustness,
         "violated": list(r.violated_ids),
@@ -99,7 +93,6 @@ def run(name: str, flights: int, over: float, over_flights: int, data: Path) -> 
         "flights": flights,
         "satisfied": sum(f["satisfied"] for f in within),
         "completed": sum(f["status"] == "completed" for f in within),
-        "retried": sum(f["retried"] for f in within),
         "min_flown_robustness": min(f["robustness"] for f in within if f["robustness"] is not None),
         "max_error_m": max(errs),
         "seconds_per_flight": round(fly_s / max(flights, 1), 3),
@@ -115,7 +108,7 @@ def run(name: str, flights: int, over: float, over_flights: int, data: Path) -> 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--flights", type=int, default=50)
-    ap.add_argument("--over", type=float, default=4.0)
+    ap.add_argument("--over", type=float, default=10.0)
     ap.add_argument("--over-flights", type=int, default=5)
     ap.add_argument("--missions", default=",".join(MISSIONS))
     args = ap.parse_args()
@@ -124,14 +117,14 @@ def main() -> None:
         for name in args.missions.split(","):
             rows.append(run(name, args.flights, args.over, args.over_flights, Path(tmp)))
     print(f"{'mission':<18}{'D':>5}{'margin':>8}{'flights':>8}{'ok':>5}{'min rho':>9}"
-          f"{'max err':>9}{'bound':>7}{'s/flight':>9}{'retried':>8}   above the bound (x{args.over:g})")  # fmt: skip
+          f"{'max err':>9}{'bound':>7}{'s/flight':>9}   above the bound (x{args.over:g})")  # fmt: skip
     bad = []
     for r in rows:
         print(f"{r['mission']:<18}{r['disturbance']:>5g}{r['plan_margin']:>8.3f}{r['flights']:>8}"
               f"{r['satisfied']:>5}{r['min_flown_robustness']:>9.3f}{r['max_error_m']:>9.4f}"
-              f"{r['push_bound_m']:>7.3f}{r['seconds_per_flight']:>9.2f}{r['retried']:>8}   "
+              f"{r['push_bound_m']:>7.3f}{r['seconds_per_flight']:>9.2f}   "
               f"{r['over_satisfied']}/{r['over_flights']} satisfied; violated {r['over_violated']}")  # fmt: skip
-        if r["satisfied"] < r["completed"] or r["max_error_m"] > r["push_bound_m"] + 1e-3:
+        if r["satisfied"] < r["flights"] or r["max_error_m"] > r["push_bound_m"] + 1e-3:
             bad.append(r["mission"])
     out = ROOT / "results" / "wind.json"
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -139,7 +132,9 @@ def main() -> None:
     out.write_text(json.dumps({"command": cmd, "rows": rows}, indent=2))
     print(f"wrote {out}")
     if bad:
-        raise SystemExit(f"flights within the bound broke the spec or the error bound: {bad}")
+        raise SystemExit(
+            f"flights within the bound broke the spec, did not complete or passed the error bound: {bad}"
+        )
 
 
 if __name__ == "__main__":
