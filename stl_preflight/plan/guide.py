@@ -48,7 +48,8 @@ from stl_preflight.plan.problem import PlanProblem
 from stl_preflight.plan.solve import probe_level
 from stl_preflight.plan.solve_highs import solve_highs
 from stl_preflight.plan.visibility import Box, shortest_polyline
-from stl_preflight.stl.ast import Always, And, Eventually, Formula, Not, Or, TimeUnit
+from stl_preflight.stl.ast import Always, Eventually, Formula, Not, Or, TimeUnit
+from stl_preflight.stl.decompose import conjuncts
 
 Array = NDArray[np.float64]
 
@@ -80,10 +81,10 @@ def layout(formula: Formula, mission: Mission, time_unit: TimeUnit) -> Layout | 
     obstacles: list[Box] = []
     targets: list[Box] | None = None
     window = (0, horizon)
-    for part in _conjuncts(formula):
+    for part in conjuncts(formula):
         if isinstance(part, Always):
             a, b = steps(part)
-            body = _conjuncts(part.arg)
+            body = conjuncts(part.arg)
             boxes = [xy_box(g.arg) if isinstance(g, Not) else None for g in body]
             if a != 0 or b < horizon or any(bx is None for bx in boxes):
                 return None
@@ -106,13 +107,6 @@ def layout(formula: Formula, mission: Mission, time_unit: TimeUnit) -> Layout | 
     if not targets:
         return None
     return Layout(tuple(obstacles), tuple(targets), window)
-
-
-def _conjuncts(f: Formula) -> tuple[Formula, ...]:
-    """The conjuncts of ``f``, nested ``And`` flattened (the pieces of a decomposition)."""
-    if not isinstance(f, And):
-        return (f,)
-    return tuple(g for a in f.args for g in _conjuncts(a))
 
 
 def _grown(b: Box, by: float) -> Box:

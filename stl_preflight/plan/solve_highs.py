@@ -238,7 +238,6 @@ def race_highs(
     so the caller's own solver threads are untouched); incumbent reports are handed to
     ``on_incumbent`` on the calling thread (an MCP progress bridge must run there).
     """
-
     t0 = time.perf_counter()
     hs = [
         _prepared(

@@ -199,11 +199,11 @@ def _open(f: Formula) -> Formula:
     return f
 
 
-def _conjuncts(f: Formula) -> list[Formula]:
+def conjuncts(f: Formula) -> list[Formula]:
     """The flattened conjuncts of ``f`` (looking through non-region Refs); ``[f]`` if none."""
     g = _open(f)
     if isinstance(g, And):
-        return [c for arg in g.args for c in _conjuncts(arg)]
+        return [c for arg in g.args for c in conjuncts(arg)]
     return [f]
 
 
@@ -236,7 +236,7 @@ def _rewrite(piece: _Piece, rules: frozenset[str], set_size: SetSizeFn | None) -
     f = _open(piece.formula)
     out: list[Formula]
     if isinstance(f, Always) and "split_always" in rules:
-        parts = _conjuncts(f.arg)
+        parts = conjuncts(f.arg)
         if len(parts) >= 2:
             children = [
                 _Piece(
@@ -253,7 +253,7 @@ def _rewrite(piece: _Piece, rules: frozenset[str], set_size: SetSizeFn | None) -
         out = [Always(head, f.left), Eventually(f.interval, f.right)]
         return _children(piece, f, out, "split_until", rules, set_size)
     if isinstance(f, Eventually) and "split_eventually" in rules:
-        parts = _conjuncts(f.arg)
+        parts = conjuncts(f.arg)
         if len(parts) >= 2:
             k = _choose_goal(parts, set_size)
             out = [Always(f.interval, p) for i, p in enumerate(parts) if i != k]
@@ -320,7 +320,7 @@ def decompose(
         original, time_unit = spec, "step"
     rules = LEVEL_RULES[level]
     pieces: list[_Piece] = []
-    for origin, top in enumerate(_conjuncts(original)):
+    for origin, top in enumerate(conjuncts(original)):
         pieces.extend(_rewrite(_Piece(top, ("conjunct",), None, origin), rules, set_size))
     subs: list[Subformula] = []
     for i, p in enumerate(_dedupe(pieces), start=1):
