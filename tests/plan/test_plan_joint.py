@@ -58,3 +58,24 @@ def test_feasible_spec_gets_a_stored_witness(settings: Settings, store: Store) -
     assert res.status == "feasible" and res.plan_id
     assert store.get("plan", res.plan_id)["verified"] is True
     assert res.robustness is not None and res.robustness >= settings.min_robustness_margin - 1e-6
+
+
+def test_a_plan_solved_before_on_this_thread_does_not_change_the_verdict(
+    settings: Settings, store: Store
+) -> None:
+    # HiGHS fixes a thread's scheduler at its first solve: a plan improved here with
+    # threads=0 (HiGHS' automatic count) used to make this thread's next joint check
+    # (one thread) fail at once, "unknown (error)". The two-goals geometry decides it:
+    # each goal is 8 m away, both need > 16 m, 12 s at 1 m/s.
+    from stl_preflight.tools.planning import plan_mission
+
+    m = load_mission("half-plane")
+    plan_spec = next(e.spec for e in m.examples if e.name == "correct")
+    before = plan_mission(
+        plan_spec, "half-plane", time_limit_s=20.0, settings=settings, store=store
+    )
+    assert before.plan_id is not None
+    spec = {"stl_formula": "G[0,12](y >= 5) & F[0,12](west) & F[0,12](east) & G[0,12](x >= 0.5)"}
+    dec, res = _run(TWO_GOALS, spec, settings, store)  # type: ignore[arg-type]
+    assert res.status == "infeasible" and res.minimal, res.message
+    assert {dec.by_id(i).text for i in res.conflict_ids} == {"F[0,12] west", "F[0,12] east"}
