@@ -69,6 +69,7 @@ __all__ = [
     "formula_box",
     "grid_for",
     "grid_over",
+    "grown",
     "margin",
     "mask",
     "position_only",
@@ -470,6 +471,11 @@ def position_only(f: Formula) -> bool:
     return bool(preds) and all(
         (expr_vars(p.lhs) | expr_vars(p.rhs)) <= POSITION_VARS for p in preds
     )
+
+
+def grown(b: Bounds, by: float) -> Bounds:
+    """``b`` with every side moved outwards by ``by`` metres (inwards when ``by < 0``)."""
+    return (b[0] - by, b[1] + by, b[2] - by, b[3] + by)
 
 
 def expanded(ws: Workspace, factor: float) -> Workspace:

@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from stl_preflight.mission.geometry import xy_box
+from stl_preflight.mission.geometry import grown, xy_box
 from stl_preflight.mission.model import Mission
 from stl_preflight.mission.pathcheck import ACCEPT_TOL
 from stl_preflight.plan.model import MilpModel
@@ -107,10 +107,6 @@ def layout(formula: Formula, mission: Mission, time_unit: TimeUnit) -> Layout | 
     if not targets:
         return None
     return Layout(tuple(obstacles), tuple(targets), window)
-
-
-def _grown(b: Box, by: float) -> Box:
-    return (b[0] - by, b[1] + by, b[2] - by, b[3] + by)
 
 
 def _leg(length: float, speed: float, accel: float) -> tuple[float, float]:
@@ -208,12 +204,12 @@ def guides(
     )
     ws = mission.workspace
     grow = clearance + EXTRA
-    pairs = [(b, _grown(b, -grow)) for b in lay.targets]
+    pairs = [(b, grown(b, -grow)) for b in lay.targets]
     pairs = [(b, t) for b, t in pairs if t[0] <= t[1] and t[2] <= t[3]]  # deep enough
     targets = [t for _, t in pairs]
     line = shortest_polyline(
         start,
-        [_grown(b, grow) for b in lay.obstacles],
+        [grown(b, grow) for b in lay.obstacles],
         targets,
         (ws.x[0], ws.x[1], ws.y[0], ws.y[1]),
     )

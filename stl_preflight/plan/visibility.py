@@ -21,9 +21,10 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import NDArray
 
+from stl_preflight.mission.geometry import Bounds
 from stl_preflight.mission.visibility import shortest_tree
 
-Box = tuple[float, float, float, float]  # xmin, xmax, ymin, ymax
+Box = Bounds  # xmin, xmax, ymin, ymax
 Array = NDArray[np.float64]
 
 #: a segment must enter a box this deep to count as crossing it (rounding at faces)

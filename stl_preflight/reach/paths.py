@@ -50,6 +50,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from stl_preflight.mission.geometry import Bounds, grown
 from stl_preflight.mission.visibility import shortest_tree
 from stl_preflight.reach.polygons import Convex, HalfPlane, convex_parts, degenerate, polygon
 from stl_preflight.stl.ast import And, Formula
@@ -57,7 +58,7 @@ from stl_preflight.stl.ast import And, Formula
 EPS = 1e-7
 DELTA = 1e-3
 
-Box = tuple[float, float, float, float]
+Box = Bounds  # xmin, xmax, ymin, ymax
 
 
 @dataclass(frozen=True)
@@ -97,10 +98,6 @@ def left_parts(
             return None
         obstacles += neg
     return domain, obstacles
-
-
-def _grown(box: Box, by: float) -> Box:
-    return (box[0] - by, box[1] + by, box[2] - by, box[3] + by)
 
 
 def _polys(parts: tuple[tuple[HalfPlane, ...], ...], delta: float, box: Box) -> list[Convex]:
@@ -175,7 +172,7 @@ def _clearance(p: np.ndarray, sets: list[Convex], domain: Convex) -> float:
 def bounds(prob: PathProblem) -> PathBounds | None:
     """``L_lo`` and ``L_hi`` (module doc); None when a target overlaps an obstacle or is degenerate."""
     box = prob.box
-    clip = _grown(box, 1.0 + 0.1 * max(box[1] - box[0], box[3] - box[2]))
+    clip = grown(box, 1.0 + 0.1 * max(box[1] - box[0], box[3] - box[2]))
     start = np.array(prob.start, dtype=float)
     every = prob.obstacles + prob.partial
     targets: list[tuple[HalfPlane, ...]] = []
@@ -193,7 +190,7 @@ def bounds(prob: PathProblem) -> PathBounds | None:
     if dom_lo is None or not dom_lo.contains(start):
         return None
     obst_lo = _polys(prob.obstacles, EPS, clip)
-    tgt_lo = _polys(tuple(tuple([*t, *prob.domain]) for t in targets), EPS, _grown(box, EPS))
+    tgt_lo = _polys(tuple(tuple([*t, *prob.domain]) for t in targets), EPS, grown(box, EPS))
     lo = shortest(start, dom_lo, obst_lo, tgt_lo)
     slack = 10.0 * EPS * (sum(len(o.vertices) for o in obst_lo) + 1)
     true_dom = polygon(list(prob.domain), box)
@@ -202,9 +199,9 @@ def bounds(prob: PathProblem) -> PathBounds | None:
         clear = _clearance(start, _polys(every, 0.0, clip), true_dom)
         delta = min(DELTA, 0.5 * clear)
         if delta > 10 * EPS:
-            dom_hi = polygon([(a, b, c - delta) for a, b, c in prob.domain], _grown(box, -delta))
+            dom_hi = polygon([(a, b, c - delta) for a, b, c in prob.domain], grown(box, -delta))
             tgt_hi = _polys(
-                tuple(tuple([*t, *prob.domain]) for t in targets), -delta, _grown(box, -delta)
+                tuple(tuple([*t, *prob.domain]) for t in targets), -delta, grown(box, -delta)
             )
             if dom_hi is not None:
                 hi = shortest(start, dom_hi, _polys(every, delta, clip), tgt_hi)
