@@ -64,7 +64,7 @@ from stl_preflight.mission.loader import load_mission  # noqa: E402
 from stl_preflight.mission.model import Mission  # noqa: E402
 from stl_preflight.mission.resolve import parse_for_mission  # noqa: E402
 from stl_preflight.plan.planner import plan_pieces, planning_steps  # noqa: E402
-from stl_preflight.plan.problem import build_problem  # noqa: E402
+from stl_preflight.plan.problem import PlanProblem, build_problem  # noqa: E402
 from stl_preflight.plan.solve import solve_model  # noqa: E402
 from stl_preflight.stl.decompose import decompose  # noqa: E402
 
@@ -204,25 +204,30 @@ def ours(
     }
 
 
+def samples_problem(m: Mission, spec: dict[str, Any]) -> PlanProblem:
+    """Our model of stlpy's samples-only problem of ``spec`` (max robustness, margin 0.05)."""
+    parsed = parse_for_mission(spec, m)
+    return build_problem(
+        [("s", parsed.formula)],
+        m,
+        time_unit=parsed.time_unit,
+        objective="max_robustness",
+        margin=MARGIN,
+        steps=planning_steps(m),
+        relaxed=True,
+    )
+
+
 def ours_samples(m: Mission, spec: dict[str, Any], limit: float, repeat: int) -> dict[str, Any]:
     """Our encoding of stlpy's own problem: requirements at the samples only
     (``build_problem(relaxed=True)``), max robustness, HiGHS, two phases (no guide, no
     verify: the samples-only plan need not hold on the continuous path). Where the planner's
     answer differs from stlpy's (stepping-stones: its stones are disjoint, so no
     continuous path stays on them) this is the like-for-like encoding comparison."""
-    parsed = parse_for_mission(spec, m)
     times, rep = [], None
     for _ in range(repeat):
         t0 = time.perf_counter()
-        prob = build_problem(
-            [("s", parsed.formula)],
-            m,
-            time_unit=parsed.time_unit,
-            objective="max_robustness",
-            margin=MARGIN,
-            steps=planning_steps(m),
-            relaxed=True,
-        )
+        prob = samples_problem(m, spec)
         rep = solve_model(
             prob.model,
             solver="highs",

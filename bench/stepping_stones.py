@@ -1,6 +1,7 @@
 """Why stlpy's stepping-stones stays ~4-5x like for like: where HiGHS spends the time.
 
 Run:  .venv/bin/python bench/stepping_stones.py [--time-limit 60] [--repeat 1] [--out PATH]
+          [--family SEED ... [--family-stones 15] [--family-horizon 25]]
 
 Issue 13 asks for planning >= 10x faster than stlpy's encoding on HiGHS on every stlpy
 benchmark. On stepping-stones our planner answers ``infeasible`` (its stones do not
@@ -23,6 +24,11 @@ both ``max ρ`` with the margin 0.05, each as **one** HiGHS solve with the same 
 * ``ours, ceiling ρ* + 1e-3``: our model with the robustness variable's upper bound set
   just above the optimum (an oracle bound; the encoder's own ceiling is 0.5, a stone's
   half-width): what a perfect a-priori robustness bound (e.g. from reachability) buys.
+
+``--family``: the same comparison (ours with defaults and with pscost 2, stlpy with
+defaults) on other instances of the scenario (``bench/_support/scenarios.py``'s
+``stepping_stones(t, stones, seed)``; 15 stones over 25 steps is stlpy's own size), so a
+figure is not one instance's. About 8 minutes with ``--family 1 2 3 6`` on 2 cores.
 
 Writes ``bench/results/stepping-stones.json`` and prints the table.
 """
@@ -49,12 +55,10 @@ sys.path.insert(0, str(ROOT / "bench"))
 from _support import scenarios  # noqa: E402
 
 from stl_preflight.mission.model import Mission  # noqa: E402
-from stl_preflight.mission.resolve import parse_for_mission  # noqa: E402
 from stl_preflight.plan.model import MilpModel  # noqa: E402
-from stl_preflight.plan.planner import planning_steps  # noqa: E402
-from stl_preflight.plan.problem import build_problem  # noqa: E402
 
 MARGIN = 0.05
+GAP = 1e-4  # mip_rel_gap, as bench/planning.py
 PSCOST = {"mip_pscost_minreliable": 2}
 
 
@@ -65,34 +69,23 @@ def _formula(stones: list[int], goal: int, horizon: int) -> str:
 
 def _our_model(m: Mission, formula: str) -> tuple[MilpModel, int]:
     """Our samples-only model of ``formula`` as "minimise −r"."""
-    parsed = parse_for_mission({"stl_formula": formula, "time_unit": "step"}, m)
-    prob = build_problem(
-        [("s", parsed.formula)],
-        m,
-        time_unit=parsed.time_unit,
-        objective="max_robustness",
-        margin=MARGIN,
-        steps=planning_steps(m),
-        relaxed=True,
-    )
+    from planning import samples_problem
+
+    prob = samples_problem(m, {"stl_formula": formula, "time_unit": "step"})
     cost = np.zeros(prob.model.num_cols)
     cost[prob.r_col] = -1.0
     return prob.model.with_cost(cost), prob.r_col
 
 
-def _run(load: Any, options: dict[str, Any], limit: float, repeat: int) -> dict[str, Any]:
-    """One HiGHS solve (best of ``repeat``) of the model that ``load(h)`` gives ``h``."""
-    from stl_preflight.plan.solve_highs import _new_highs, _run_released
+def _run(make: Any, options: dict[str, Any], limit: float, repeat: int) -> dict[str, Any]:
+    """One HiGHS solve (best of ``repeat``) of the ``Highs`` that ``make(limit)`` loads."""
+    from stl_preflight.plan.solve_highs import _run_released
 
     best: dict[str, Any] | None = None
     for _ in range(repeat):
-        h = _new_highs()
-        h.setOptionValue("output_flag", False)
-        h.setOptionValue("time_limit", float(limit))
-        h.setOptionValue("mip_rel_gap", 1e-4)
+        h = make(limit)
         for k, v in options.items():
             h.setOptionValue(k, v)
-        load(h)
         found: list[float] = []
         t0 = time.perf_counter()
         h.cbMipImprovingSolution.subscribe(
@@ -117,31 +110,28 @@ def _run(load: Any, options: dict[str, Any], limit: float, repeat: int) -> dict[
     return best
 
 
-def _pass(model: MilpModel) -> Any:
-    """``load`` for :func:`_run`: our model, passed as the planner passes it."""
-    import highspy
+def _ours(model: MilpModel) -> Any:
+    """``make`` for :func:`_run`: our model, passed as the planner passes it."""
+    from stl_preflight.plan.solve_highs import _prepared
 
-    def load(h: Any) -> None:
-        start, index, value = model.csc()
-        h.passModel(
-            model.num_cols,
-            model.num_rows,
-            int(value.shape[0]),
-            1,  # column-wise
-            int(highspy.ObjSense.kMinimize),
-            float(model.offset),
-            model.cost,
-            model.col_lo,
-            model.col_hi,
-            model.row_lo,
-            model.row_hi,
-            start.astype(np.int32),
-            index.astype(np.int32),
-            value,
-            model.integrality.astype(np.int32),
-        )
+    return lambda limit: _prepared(
+        model, time_limit_s=limit, mip_gap=GAP, threads=0, start=None, first_solution=False
+    )
 
-    return load
+
+def _mps(path: str) -> Any:
+    """``make`` for :func:`_run`: a model read from an MPS file, the same options."""
+    from stl_preflight.plan.solve_highs import _new_highs
+
+    def make(limit: float) -> Any:
+        h = _new_highs()
+        h.setOptionValue("output_flag", False)
+        h.setOptionValue("time_limit", float(limit))
+        h.setOptionValue("mip_rel_gap", GAP)
+        h.readModel(path)
+        return h
+
+    return make
 
 
 def _route(m: Mission, rho: float, goal: int) -> list[int]:
@@ -177,11 +167,40 @@ def _route(m: Mission, rho: float, goal: int) -> list[int]:
     return out[::-1]
 
 
+def _family_row(seed: int, stones: int, horizon: int, limit: float, repeat: int) -> dict[str, Any]:
+    """Ours (defaults, pscost 2) and stlpy on one stepping-stones instance."""
+    from planning import _stlpy_model
+
+    sc = scenarios.stepping_stones(t=horizon, stones=stones, seed=seed)
+    model, _ = _our_model(sc.mission, _formula(list(range(1, stones + 1)), stones, horizon))
+    print(f"… family seed {seed}", file=sys.stderr, flush=True)
+    row: dict[str, Any] = {"seed": seed, "stones": stones, "steps": horizon}
+    row["ours"] = _run(_ours(model), {}, limit, repeat)
+    row["ours pscost 2"] = _run(_ours(model), PSCOST, limit, repeat)
+    with tempfile.TemporaryDirectory() as tmp:
+        mps = os.path.join(tmp, "stlpy.mps")
+        gm, _ = _stlpy_model(sc.mission, sc.spec, None)
+        gm.write(mps)
+        row["stlpy"] = _run(_mps(mps), {}, limit, repeat)
+    return row
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "stepping-stones.json"))
+    ap.add_argument(
+        "--family",
+        type=int,
+        nargs="*",
+        default=[],
+        metavar="SEED",
+        help="also compare ours (defaults and pscost 2) with stlpy on the stepping-stones "
+        "instances of these seeds at --family-stones stones and --family-horizon steps",
+    )
+    ap.add_argument("--family-stones", type=int, default=15, help="default 15 (stlpy's own)")
+    ap.add_argument("--family-horizon", type=int, default=25)
     args = ap.parse_args(argv)
     try:
         import gurobipy  # noqa: F401
@@ -198,7 +217,7 @@ def main(argv: list[str] | None = None) -> int:
     ours, r_col = _our_model(m, full)
     rows: dict[str, dict[str, Any]] = {}
     print("… ours", file=sys.stderr, flush=True)
-    rows["ours"] = _run(_pass(ours), {}, args.time_limit, args.repeat)
+    rows["ours"] = _run(_ours(ours), {}, args.time_limit, args.repeat)
     rho = rows["ours"]["robustness"]
     with tempfile.TemporaryDirectory() as tmp:
         mps = os.path.join(tmp, "stlpy.mps")
@@ -206,18 +225,18 @@ def main(argv: list[str] | None = None) -> int:
         gm.write(mps)
         for key, opts in (("stlpy", {}), ("stlpy pscost 2", PSCOST)):
             print(f"… {key}", file=sys.stderr, flush=True)
-            rows[key] = _run(lambda h: h.readModel(mps), opts, args.time_limit, args.repeat)
+            rows[key] = _run(_mps(mps), opts, args.time_limit, args.repeat)
     print("… ours pscost 2", file=sys.stderr, flush=True)
-    rows["ours pscost 2"] = _run(_pass(ours), PSCOST, args.time_limit, args.repeat)
+    rows["ours pscost 2"] = _run(_ours(ours), PSCOST, args.time_limit, args.repeat)
     route = _route(m, rho, stones)
     cut, _ = _our_model(m, _formula(route, stones, horizon))
     print(f"… ours, route stones only {route}", file=sys.stderr, flush=True)
-    rows["ours, route stones only"] = _run(_pass(cut), {}, args.time_limit, args.repeat)
+    rows["ours, route stones only"] = _run(_ours(cut), {}, args.time_limit, args.repeat)
     hi = ours.col_hi.copy()
     hi[r_col] = rho + 1e-3
     capped = ours.with_col_bounds(np.array([r_col]), ours.col_lo[[r_col]], hi[[r_col]])
     print("… ours, ceiling", file=sys.stderr, flush=True)
-    rows["ours, ceiling ρ* + 1e-3"] = _run(_pass(capped), {}, args.time_limit, args.repeat)
+    rows["ours, ceiling ρ* + 1e-3"] = _run(_ours(capped), {}, args.time_limit, args.repeat)
 
     base = rows["stlpy"]["time_s"]
     head = (
@@ -236,6 +255,25 @@ def main(argv: list[str] | None = None) -> int:
         f"route: stones {route} (the fewest-hop stone route at ρ* = {rho:.4f}); "
         f"stlpy/this uses the default-options stlpy time; pscost 2: mip_pscost_minreliable = 2"
     )
+    family = [
+        _family_row(seed, args.family_stones, args.family_horizon, args.time_limit, args.repeat)
+        for seed in args.family
+    ]
+    if family:
+        sub = (
+            f"{'seed':>4s} {'stones':>6s} {'steps':>5s} | {'ours s':>7s} {'nodes':>6s} "
+            f"{'pscost 2 s':>10s} {'nodes':>6s} | {'stlpy s':>7s} {'nodes':>6s} {'status':>11s} "
+            f"| {'stlpy/ours':>10s}"
+        )
+        lines += ["", sub, "-" * len(sub)]
+        for f in family:
+            o, p, st = f["ours"], f["ours pscost 2"], f["stlpy"]
+            lines.append(
+                f"{f['seed']:4d} {f['stones']:6d} {f['steps']:5d} | {o['time_s']:7.2f} "
+                f"{o['nodes']:6d} {p['time_s']:10.2f} {p['nodes']:6d} | {st['time_s']:7.2f} "
+                f"{st['nodes']:6d} {st['status']:>11s} | {st['time_s'] / o['time_s']:9.1f}x"
+                + (" (stlpy at the limit)" if st["status"] == "kTimeLimit" else "")
+            )
     table = "\n".join(lines)
     print(table)
     doc = {
@@ -249,6 +287,7 @@ def main(argv: list[str] | None = None) -> int:
         },
         "rows": rows,
         "route": route,
+        "family": family,
         "table": table,
     }
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
