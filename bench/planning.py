@@ -268,20 +268,27 @@ def _stlpy_model(m: Mission, spec: dict[str, Any], level: int | None) -> tuple[A
     return solver.model, time.perf_counter() - t0
 
 
-def _highs_on(gm: Any, limit: float, repeat: int) -> dict[str, Any]:
-    """Write the gurobipy model to MPS and solve it with HiGHS (best of ``repeat``)."""
+def mps_highs(path: str, limit: float) -> Any:
+    """A quiet ``highspy.Highs`` holding the MPS model at ``path``: time limit ``limit``,
+    relative gap 1e-4 (as every solve of this benchmark); not yet run."""
     import highspy
 
+    h = highspy.Highs()
+    h.setOptionValue("output_flag", False)
+    h.setOptionValue("time_limit", float(limit))
+    h.setOptionValue("mip_rel_gap", 1e-4)
+    h.readModel(path)
+    return h
+
+
+def _highs_on(gm: Any, limit: float, repeat: int) -> dict[str, Any]:
+    """Write the gurobipy model to MPS and solve it with HiGHS (best of ``repeat``)."""
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "stlpy.mps")
         gm.write(path)
         times, status, obj = [], "", None
         for _ in range(repeat):
-            h = highspy.Highs()
-            h.setOptionValue("output_flag", False)
-            h.setOptionValue("time_limit", float(limit))
-            h.setOptionValue("mip_rel_gap", 1e-4)
-            h.readModel(path)
+            h = mps_highs(path, limit)
             t = time.perf_counter()
             h.run()
             times.append(time.perf_counter() - t)

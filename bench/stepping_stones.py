@@ -57,7 +57,6 @@ from _support import scenarios  # noqa: E402
 from stl_preflight.mission.model import Mission  # noqa: E402
 from stl_preflight.plan.model import MilpModel  # noqa: E402
 
-MARGIN = 0.05
 GAP = 1e-4  # mip_rel_gap, as bench/planning.py
 PSCOST = {"mip_pscost_minreliable": 2}
 
@@ -120,18 +119,10 @@ def _ours(model: MilpModel) -> Any:
 
 
 def _mps(path: str) -> Any:
-    """``make`` for :func:`_run`: a model read from an MPS file, the same options."""
-    from stl_preflight.plan.solve_highs import _new_highs
+    """``make`` for :func:`_run`: stlpy's model from its MPS file, the same options."""
+    from planning import mps_highs
 
-    def make(limit: float) -> Any:
-        h = _new_highs()
-        h.setOptionValue("output_flag", False)
-        h.setOptionValue("time_limit", float(limit))
-        h.setOptionValue("mip_rel_gap", GAP)
-        h.readModel(path)
-        return h
-
-    return make
+    return lambda limit: mps_highs(path, limit)
 
 
 def _route(m: Mission, rho: float, goal: int) -> list[int]:
@@ -172,7 +163,7 @@ def _family_row(seed: int, stones: int, horizon: int, limit: float, repeat: int)
     from planning import _stlpy_model
 
     sc = scenarios.stepping_stones(t=horizon, stones=stones, seed=seed)
-    model, _ = _our_model(sc.mission, _formula(list(range(1, stones + 1)), stones, horizon))
+    model, _ = _our_model(sc.mission, sc.spec["stl_formula"])  # the formula stlpy gets
     print(f"… family seed {seed}", file=sys.stderr, flush=True)
     row: dict[str, Any] = {"seed": seed, "stones": stones, "steps": horizon}
     row["ours"] = _run(_ours(model), {}, limit, repeat)
@@ -208,13 +199,12 @@ def main(argv: list[str] | None = None) -> int:
     except ImportError as exc:
         print(f"needs the dev extra (stlpy) and gurobipy: {exc}", file=sys.stderr)
         return 2
-    from planning import _stlpy_model
+    from planning import MARGIN, _stlpy_model
 
     sc = scenarios.stepping_stones()
     m, horizon = sc.mission, sc.horizon
     stones = len(m.regions)
-    full = _formula(list(range(1, stones + 1)), stones, horizon)
-    ours, r_col = _our_model(m, full)
+    ours, r_col = _our_model(m, sc.spec["stl_formula"])  # the formula stlpy gets
     rows: dict[str, dict[str, Any]] = {}
     print("… ours", file=sys.stderr, flush=True)
     rows["ours"] = _run(_ours(ours), {}, args.time_limit, args.repeat)

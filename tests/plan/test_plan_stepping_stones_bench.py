@@ -36,10 +36,18 @@ def test_route_steps_over_gaps_up_to_one_step_less_twice_the_robustness() -> Non
 
 
 def test_route_takes_the_fewest_hops_and_a_start_deep_enough_in_its_stone() -> None:
-    m = _row([0.1, 0.1, 0.1])
-    assert _route(m, 0.1, 4) == [1, 2, 3, 4]
-    # the start (1.0, 4.5) is 0.5 from s1's left edge: deeper than that it is in no stone
-    with pytest.raises(SystemExit):
+    # s1 → s2 → s4 and s1 → s4 both step over 0.1 m gaps (Chebyshev); s3 is 1.2 m from s1
+    regions = [
+        ("s1", (0.5, 1.5, 4.0, 5.0), "area"),
+        ("s2", (1.6, 2.6, 4.0, 5.0), "area"),
+        ("s3", (2.7, 3.7, 4.0, 5.0), "area"),
+        ("s4", (1.6, 2.6, 5.1, 6.1), "area"),
+    ]
+    m = _mission("fork", regions, (1.0, 4.5), 15)
+    assert _route(m, 0.1, 4) == [1, 4]
+    assert _route(m, 0.1, 3) == [1, 2, 3]
+    # the start (1.0, 4.5) is 0.5 from s1's sides: deeper than that it is in no stone
+    with pytest.raises(SystemExit, match="no stone route to s4"):
         _route(m, 0.51, 4)
 
 
